@@ -1,0 +1,1 @@
+//! The rotating elastic blade (placeholder until its module lands).

@@ -1,0 +1,1 @@
+//! The impedance control device (placeholder).

@@ -1,0 +1,17 @@
+//! RotorBlade: helicopter rotor blade dynamics and the seed paper's impedance control device,
+//! exported as FMI 2.0 co-simulation FMUs.
+//!
+//! Layout:
+//! - [`fmi`]: the generic FMI 2.0 co-simulation layer (knows nothing of blades);
+//!   its `abi` submodule is the only place with `unsafe`.
+//! - [`device`]: the impedance control device (seed Eqs. 14-15, MODEL.md section 5).
+//! - [`harmonic`]: least-squares harmonic fits for transmissibility.
+//! - [`blade`]: the rotating elastic blade (MODEL.md sections 2, 3, 6).
+//! - [`models`]: the FMUs: each model's variable table and its glue to the physics.
+#![deny(unsafe_code)]
+
+pub mod blade;
+pub mod device;
+pub mod fmi;
+pub mod harmonic;
+pub mod models;

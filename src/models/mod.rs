@@ -1,0 +1,1 @@
+//! The FMUs of this project (placeholder).
