@@ -1,1 +1,209 @@
-fn main() {}
+//! fmu-build: packages the RotorBlade library into FMI 2.0 co-simulation FMUs.
+//!
+//! ```text
+//! fmu-build [--lib PATH] OUT_DIR        build every FMU into OUT_DIR (e.g. dist/)
+//! fmu-build --descriptions DIR          write each modelDescription.xml into DIR (the checked-in copies)
+//! ```
+//! The binary is the library's cdylib (`cargo build --release --lib`), copied into each FMU
+//! under the FMU's model identifier; at instantiation it picks the model by GUID.
+
+use std::fs;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use rotorblade::fmi::description::{Description, number};
+use rotorblade::fmi::variables::{Value, VarType};
+use zip::write::SimpleFileOptions;
+
+fn main() -> ExitCode {
+    match run(std::env::args().skip(1).collect()) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("fmu-build: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn run(args: Vec<String>) -> Result<(), String> {
+    let workspace = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let mut lib = workspace.join("target/release/librotorblade.so");
+    let mut descriptions = None;
+    let mut out = None;
+    let mut it = args.into_iter();
+    while let Some(a) = it.next() {
+        match a.as_str() {
+            "--lib" => lib = PathBuf::from(it.next().ok_or("--lib needs a path")?),
+            "--descriptions" => {
+                descriptions = Some(PathBuf::from(
+                    it.next().ok_or("--descriptions needs a directory")?,
+                ))
+            }
+            "-h" | "--help" => {
+                println!("usage: fmu-build [--lib PATH] OUT_DIR | fmu-build --descriptions DIR");
+                return Ok(());
+            }
+            _ if out.is_none() && !a.starts_with('-') => out = Some(PathBuf::from(a)),
+            _ => return Err(format!("unexpected argument {a}; see --help")),
+        }
+    }
+    let models = rotorblade::models::all();
+    for m in &models {
+        m.description
+            .check()
+            .map_err(|e| format!("{}: {e}", m.description.info.model_identifier))?;
+    }
+    if let Some(dir) = descriptions {
+        fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+        for m in &models {
+            let path = dir.join(format!("{}.xml", m.description.info.model_identifier));
+            fs::write(&path, m.description.to_xml())
+                .map_err(|e| format!("{}: {e}", path.display()))?;
+            println!("wrote {}", path.display());
+        }
+        return Ok(());
+    }
+    let out = out.ok_or("no output directory given; see --help")?;
+    let binary = fs::read(&lib).map_err(|e| {
+        format!(
+            "cannot read the library {}: {e} (run `cargo build --release --lib` first)",
+            lib.display()
+        )
+    })?;
+    fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
+    for m in &models {
+        let id = m.description.info.model_identifier;
+        let path = out.join(format!("{id}.fmu"));
+        write_fmu(&path, &m.description, &binary)
+            .map_err(|e| format!("{}: {e}", path.display()))?;
+        println!(
+            "built {} ({} variables, GUID {})",
+            path.display(),
+            m.description.variables.len(),
+            m.guid
+        );
+    }
+    Ok(())
+}
+
+fn write_fmu(path: &Path, d: &Description, binary: &[u8]) -> Result<(), String> {
+    let id = d.info.model_identifier;
+    let file = fs::File::create(path).map_err(|e| e.to_string())?;
+    let mut zip = zip::ZipWriter::new(file);
+    let opts = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
+    let exe = opts.unix_permissions(0o755);
+    let xml = d.to_xml();
+    let binary_name = format!("binaries/linux64/{id}.so");
+    let html = documentation(d);
+    let entries: [(&str, &[u8], SimpleFileOptions); 3] = [
+        ("modelDescription.xml", xml.as_bytes(), opts),
+        (&binary_name, binary, exe),
+        ("documentation/index.html", html.as_bytes(), opts),
+    ];
+    for (name, bytes, o) in entries {
+        zip.start_file(name, o).map_err(|e| e.to_string())?;
+        zip.write_all(bytes).map_err(|e| e.to_string())?;
+    }
+    zip.finish().map_err(|e| e.to_string())?;
+    Ok(())
+}
+
+fn escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+/// documentation/index.html: what the model is, its variables, its sources of truth.
+fn documentation(d: &Description) -> String {
+    let info = &d.info;
+    let mut rows = String::new();
+    for (vr, v) in d.variables.iter().enumerate() {
+        let (ty, unit, min, max) = match &v.ty {
+            VarType::Real { unit, min, max } => (
+                "Real".to_string(),
+                unit.unwrap_or("").to_string(),
+                min.map(number).unwrap_or_default(),
+                max.map(number).unwrap_or_default(),
+            ),
+            VarType::Integer { min, max } => (
+                "Integer".to_string(),
+                String::new(),
+                min.map(|x| x.to_string()).unwrap_or_default(),
+                max.map(|x| x.to_string()).unwrap_or_default(),
+            ),
+            VarType::Boolean => (
+                "Boolean".into(),
+                String::new(),
+                String::new(),
+                String::new(),
+            ),
+            VarType::Enumeration(e) => (
+                format!(
+                    "{} ({})",
+                    e.name,
+                    e.items
+                        .iter()
+                        .enumerate()
+                        .map(|(i, (n, _))| format!("{}={n}", i + 1))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ),
+                String::new(),
+                String::new(),
+                String::new(),
+            ),
+        };
+        let start = match v.start {
+            Some(Value::Real(x)) => number(x),
+            Some(other) => other.to_string(),
+            None => String::new(),
+        };
+        rows.push_str(&format!(
+            "<tr><td>{vr}</td><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            escape(&v.name),
+            v.causality().as_str(),
+            v.variability().as_str(),
+            escape(&ty),
+            escape(&unit),
+            start,
+            min,
+            max,
+            escape(&v.description),
+        ));
+    }
+    let categories: String = d
+        .log_categories()
+        .iter()
+        .map(|(n, desc)| format!("<li><code>{n}</code>: {}</li>", escape(desc)))
+        .collect();
+    format!(
+        r#"<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><title>{name}</title>
+<style>body{{font-family:sans-serif;max-width:72em;margin:2em auto}}table{{border-collapse:collapse}}td,th{{border:1px solid #ccc;padding:2px 6px;font-size:90%}}</style>
+</head><body>
+<h1>{name}</h1>
+<p>{description}</p>
+<p>FMI 2.0 co-simulation, platform linux64, GUID <code>{guid}</code>. Default experiment: {start} s to {stop} s, communication step {step} s.</p>
+<h2>Model</h2>
+{doc}
+<h2>Variables</h2>
+<table><tr><th>vr</th><th>name</th><th>causality</th><th>variability</th><th>type</th><th>unit</th><th>start</th><th>min</th><th>max</th><th>description</th></tr>
+{rows}</table>
+<h2>Log categories</h2>
+<ul>{categories}</ul>
+<p>Built by RotorBlade fmu-build {version} from the variable table in the library, which also writes modelDescription.xml.</p>
+</body></html>
+"#,
+        name = escape(info.model_name),
+        description = escape(info.description),
+        guid = d.guid(),
+        start = info.default_experiment.start_time,
+        stop = info.default_experiment.stop_time,
+        step = info.default_experiment.step_size,
+        doc = info.documentation,
+        version = env!("CARGO_PKG_VERSION"),
+    )
+}

@@ -1,1 +1,32 @@
-//! The generic FMI 2.0 layer (placeholder).
+//! The generic FMI 2.0 co-simulation layer. It knows nothing of blades: a model plugs in
+//! through [`model::Model`] and its variable table ([`variables`]).
+//!
+//! - [`abi`]: the exported C functions, the only `unsafe` code of the crate;
+//! - [`state_machine`]: which call is legal in which state, as a const table;
+//! - [`instance`]: lifecycle, values, stepping and FMU state for any model;
+//! - [`description`]: modelDescription.xml and the GUID, from the table;
+//! - [`serialization`]: the versioned, checksummed FMU state format;
+//! - [`logging`]: messages by category through the importer's callback;
+//! - [`uri`]: `fmuResourceLocation` as a `file:` URI.
+
+pub mod abi;
+pub mod description;
+pub mod instance;
+pub mod logging;
+pub mod model;
+pub mod serialization;
+pub mod state_machine;
+pub mod uri;
+pub mod variables;
+
+/// fmi2Status.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+#[repr(u32)]
+pub enum Status {
+    Ok = 0,
+    Warning = 1,
+    Discard = 2,
+    Error = 3,
+    Fatal = 4,
+    Pending = 5,
+}

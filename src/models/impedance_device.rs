@@ -1,0 +1,346 @@
+//! ImpedanceDevice.fmu: the seed's impedance control device alone (MODEL.md section 5), driven
+//! by a pitch-horn motion from the inputs or from a built-in harmonic.
+//!
+//! This file is glue only: the variable table and the mapping of values to
+//! [`crate::device`], where the physics lives.
+
+use std::f64::consts::TAU;
+
+use crate::device::{
+    BaseMotion, Device, DeviceMode, DeviceParameters, DeviceState, FirstOrderHold, Harmonic,
+    analytic,
+};
+use crate::fmi::logging::Logger;
+use crate::fmi::model::{DefaultExperiment, Model, ModelInfo, StepError, Values};
+use crate::fmi::serialization::{StateReader, StateWriter};
+use crate::fmi::variables::{EnumType, Kind, Variable};
+
+/// `device.mode`.
+pub const DEVICE_MODE: EnumType = EnumType {
+    name: "DeviceMode",
+    items: &[
+        (
+            "unlocked",
+            "The friction contact never engages: three-body motion",
+        ),
+        (
+            "locked",
+            "The contact is always engaged: two-body motion while it sticks",
+        ),
+        (
+            "switched",
+            "The state-switch law of seed Eq. 15 engages and releases the contact",
+        ),
+    ],
+};
+
+/// `excitation.mode`.
+pub const EXCITATION_MODE: EnumType = EnumType {
+    name: "ExcitationMode",
+    items: &[
+        (
+            "input",
+            "The pitch-horn motion comes from base.displacement and base.velocity",
+        ),
+        (
+            "harmonic",
+            "Built-in pitch-horn motion excitation.amplitude * sin(2 pi excitation.frequency t)",
+        ),
+    ],
+};
+
+/// Value references (= positions in [`ImpedanceDevice::variables`]).
+pub mod vr {
+    pub const MODE: u32 = 0;
+    pub const ACTUATING_MASS: u32 = 1;
+    pub const CONTROLLED_MASS: u32 = 2;
+    pub const K1: u32 = 3;
+    pub const K2: u32 = 4;
+    pub const C1: u32 = 5;
+    pub const C2: u32 = 6;
+    pub const FRICTION_CAPACITY: u32 = 7;
+    pub const MIN_DWELL: u32 = 8;
+    pub const EXCITATION_MODE: u32 = 9;
+    pub const EXCITATION_AMPLITUDE: u32 = 10;
+    pub const EXCITATION_FREQUENCY: u32 = 11;
+    pub const SOLVER_STEP: u32 = 12;
+    pub const BASE_DISPLACEMENT: u32 = 13;
+    pub const BASE_VELOCITY: u32 = 14;
+    pub const ACTUATOR_POSITION: u32 = 15;
+    pub const ACTUATOR_VELOCITY: u32 = 16;
+    pub const SWASHPLATE_POSITION: u32 = 17;
+    pub const SWASHPLATE_VELOCITY: u32 = 18;
+    pub const FRICTION_FORCE: u32 = 19;
+    pub const ENGAGED: u32 = 20;
+    pub const SWITCH_INDICATOR: u32 = 21;
+    pub const FORCE_ON_BLADE: u32 = 22;
+    pub const DISSIPATED_ENERGY: u32 = 23;
+    pub const FRICTION_DISSIPATED_ENERGY: u32 = 24;
+    pub const PITCH_HORN_DISPLACEMENT: u32 = 25;
+    pub const PITCH_HORN_VELOCITY: u32 = 26;
+    pub const RESONANCE_UNLOCKED: u32 = 27;
+    pub const RESONANCE_LOCKED: u32 = 28;
+}
+
+const DOCUMENTATION: &str = r#"
+<p>The semi-active impedance control device of Gransden, Ghorashi, Langlois and Nitzsche
+(seed paper, "Application of Impedance Control", Eqs. 14-15), which replaces the pitch link of a
+rotor blade. An actuating mass <i>m<sub>a</sub></i> on spring <i>k<sub>2</sub></i> and the
+controlled mass <i>m<sub>c</sub></i> (the swashplate) on spring <i>k<sub>1</sub></i> both connect
+to the pitch-horn point <i>w<sub>bl</sub></i>; a piezo-clamped friction contact of capacity
+<i>F<sub>max</sub> = &mu;N</i> couples the two masses:</p>
+<pre>
+m_a x_a'' + c2 (x_a' - w') + k2 (x_a - w) = -F_f
+m_c x_c'' + c1 (x_c' - w') + k1 (x_c - w) = +F_f
+</pre>
+<p>Engaged, the contact sticks (the masses move as one) while the force needed is below
+<i>F<sub>max</sub></i> and slips with <i>F<sub>f</sub> = F<sub>max</sub></i> otherwise. In
+<code>switched</code> mode the state-switch law <i>C = x<sub>c</sub>'(x<sub>a</sub>' -
+x<sub>c</sub>')</i> engages the contact when <i>C &lt; 0</i> and releases it when <i>C &gt; 0</i>,
+with a minimum dwell time against chattering. Engagement, release, stick and slip are located
+inside each communication step. Sources of truth: MODEL.md section 5 and check 8 (the locked
+and unlocked limits match the analytical two-body and three-body transmissibility).</p>
+<p>In <code>input</code> excitation mode the pitch-horn motion over a communication step is the
+first-order hold <i>w(t) = base.displacement + base.velocity (t - t<sub>k</sub>)</i>.</p>
+"#;
+
+/// The ImpedanceDevice FMU.
+#[derive(Clone, Debug)]
+pub struct ImpedanceDevice {
+    device: Device,
+    excitation: Excitation,
+    solver_step: f64,
+    /// Start time (s): the device's internal steps lie on a grid anchored there.
+    start_time: f64,
+    /// Time of the last communication point (s).
+    time: f64,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Excitation {
+    Input,
+    Harmonic(Harmonic),
+}
+
+impl Excitation {
+    /// The pitch-horn motion over the step that starts at `t0`.
+    fn base(self, values: &Values, t0: f64) -> Box<dyn BaseMotion> {
+        match self {
+            Excitation::Input => Box::new(FirstOrderHold {
+                t0,
+                displacement: values.real(vr::BASE_DISPLACEMENT),
+                velocity: values.real(vr::BASE_VELOCITY),
+            }),
+            Excitation::Harmonic(h) => Box::new(h),
+        }
+    }
+}
+
+fn parameters(values: &Values) -> Result<DeviceParameters, String> {
+    let mode = match values.integer(vr::MODE) {
+        1 => DeviceMode::Unlocked,
+        2 => DeviceMode::Locked,
+        _ => DeviceMode::Switched,
+    };
+    let p = DeviceParameters {
+        mode,
+        actuating_mass: values.real(vr::ACTUATING_MASS),
+        controlled_mass: values.real(vr::CONTROLLED_MASS),
+        k1: values.real(vr::K1),
+        k2: values.real(vr::K2),
+        c1: values.real(vr::C1),
+        c2: values.real(vr::C2),
+        friction_capacity: values.real(vr::FRICTION_CAPACITY),
+        min_dwell: values.real(vr::MIN_DWELL),
+    };
+    p.validate().map_err(|e| e.to_string())?;
+    Ok(p)
+}
+
+impl Model for ImpedanceDevice {
+    fn info() -> ModelInfo {
+        ModelInfo {
+            model_identifier: "ImpedanceDevice",
+            model_name: "ImpedanceDevice",
+            description: "Semi-active impedance control device replacing a rotor blade's pitch link (seed Eqs. 14-15)",
+            documentation: DOCUMENTATION,
+            default_experiment: DefaultExperiment {
+                start_time: 0.0,
+                stop_time: 2.0,
+                step_size: 1e-3,
+            },
+            log_categories: &[],
+        }
+    }
+
+    fn variables() -> Vec<Variable> {
+        use Kind::*;
+        let d = DeviceParameters::default();
+        let mode = match d.mode {
+            DeviceMode::Unlocked => 1,
+            DeviceMode::Locked => 2,
+            DeviceMode::Switched => 3,
+        };
+        let positive = |v: Variable| v.range(Some(0.0), None);
+        let inputs = [vr::BASE_DISPLACEMENT, vr::BASE_VELOCITY];
+        vec![
+            Variable::enumeration("device.mode", FixedParameter, &DEVICE_MODE, "Friction contact mode: unlocked, locked or switched (state-switch law)").start(mode),
+            positive(Variable::real("device.actuating_mass", FixedParameter, "kg", "Actuating mass m_a (seed Eq. 14); must be > 0").start(d.actuating_mass)),
+            positive(Variable::real("device.controlled_mass", FixedParameter, "kg", "Controlled mass m_c, the swashplate's share (seed Eq. 14); must be > 0").start(d.controlled_mass)),
+            positive(Variable::real("device.k1", FixedParameter, "N/m", "Spring k1 from the pitch horn to the controlled mass (swashplate); must be > 0").start(d.k1)),
+            positive(Variable::real("device.k2", FixedParameter, "N/m", "Spring k2 from the pitch horn to the actuating mass; must be > 0").start(d.k2)),
+            positive(Variable::real("device.c1", FixedParameter, "N.s/m", "Viscous damper c1 beside k1").start(d.c1)),
+            positive(Variable::real("device.c2", FixedParameter, "N.s/m", "Viscous damper c2 beside k2").start(d.c2)),
+            positive(Variable::real("device.friction_capacity", FixedParameter, "N", "Friction capacity F_max = mu N of the piezo-clamped contact").start(d.friction_capacity)),
+            positive(Variable::real("device.min_dwell", FixedParameter, "s", "Minimum time between two switches of the state-switch law (anti-chattering)").start(d.min_dwell)),
+            Variable::enumeration("excitation.mode", FixedParameter, &EXCITATION_MODE, "Source of the pitch-horn motion: inputs or built-in harmonic").start(2),
+            Variable::real("excitation.amplitude", FixedParameter, "m", "Amplitude of the built-in harmonic pitch-horn motion").start(1e-3).range(Some(0.0), Some(1.0)),
+            Variable::real("excitation.frequency", FixedParameter, "Hz", "Frequency of the built-in harmonic pitch-horn motion").start(20.0).range(Some(0.0), Some(1e4)),
+            Variable::real("solver.step", FixedParameter, "s", "Largest internal solver step, independent of the communication step").start(1e-3).range(Some(1e-7), Some(0.1)),
+            Variable::real("base.displacement", Input, "m", "Pitch-horn point displacement w_bl (used when excitation.mode = input)").start(0.0),
+            Variable::real("base.velocity", Input, "m/s", "Pitch-horn point velocity dw_bl/dt (used when excitation.mode = input)").start(0.0),
+            Variable::real("actuator.position", Output, "m", "Actuating mass position x_a"),
+            Variable::real("actuator.velocity", Output, "m/s", "Actuating mass velocity dx_a/dt"),
+            Variable::real("swashplate.position", Output, "m", "Controlled mass (swashplate) position x_c"),
+            Variable::real("swashplate.velocity", Output, "m/s", "Controlled mass (swashplate) velocity dx_c/dt"),
+            Variable::real("device.friction_force", Output, "N", "Friction force F_f on the controlled mass (seed Eq. 14)"),
+            Variable::boolean("device.engaged", Output, "Whether the friction contact is engaged"),
+            Variable::real("device.switch_indicator", Output, "m2/s2", "State-switch indicator C = x_c' (x_a' - x_c') (seed Eq. 15)"),
+            Variable::real("device.force_on_blade", Output, "N", "Force of the device's springs and dampers on the pitch horn").depends_on(&inputs),
+            Variable::real("device.dissipated_energy", Output, "J", "Energy dissipated by friction and the viscous dampers since the start"),
+            Variable::real("device.friction_dissipated_energy", Output, "J", "Energy dissipated by friction since the start"),
+            Variable::real("pitch_horn.displacement", Output, "m", "Pitch-horn point displacement w_bl the device sees").depends_on(&inputs),
+            Variable::real("pitch_horn.velocity", Output, "m/s", "Pitch-horn point velocity the device sees").depends_on(&inputs),
+            Variable::real("device.resonance_unlocked", CalculatedParameter, "Hz", "Natural frequency of the swashplate with the contact open, sqrt(k1/m_c)/(2 pi)"),
+            Variable::real("device.resonance_locked", CalculatedParameter, "Hz", "Natural frequency with the contact stuck, sqrt((k1+k2)/(m_a+m_c))/(2 pi)"),
+        ]
+    }
+
+    fn new(values: &Values, start_time: f64) -> Result<Self, String> {
+        let params = parameters(values)?;
+        let excitation = match values.integer(vr::EXCITATION_MODE) {
+            1 => Excitation::Input,
+            _ => Excitation::Harmonic(Harmonic {
+                amplitude: values.real(vr::EXCITATION_AMPLITUDE),
+                frequency: values.real(vr::EXCITATION_FREQUENCY),
+            }),
+        };
+        let base = excitation.base(values, start_time);
+        Ok(ImpedanceDevice {
+            device: Device::new(params, start_time, base.as_ref()).map_err(|e| e.to_string())?,
+            excitation,
+            solver_step: values.real(vr::SOLVER_STEP),
+            start_time,
+            time: start_time,
+        })
+    }
+
+    fn write_outputs(&self, values: &mut Values) {
+        let s = self.device.state();
+        let (w, w_dot) = self.excitation.base(values, self.time).at(self.time);
+        let p = self.device.parameters();
+        let outputs = [
+            (vr::ACTUATOR_POSITION, s.x_a),
+            (vr::ACTUATOR_VELOCITY, s.v_a),
+            (vr::SWASHPLATE_POSITION, s.x_c),
+            (vr::SWASHPLATE_VELOCITY, s.v_c),
+            (vr::FRICTION_FORCE, s.friction_force),
+            (vr::SWITCH_INDICATOR, self.device.switch_indicator()),
+            (vr::FORCE_ON_BLADE, self.device.force_on_blade(w, w_dot)),
+            (vr::DISSIPATED_ENERGY, self.device.dissipated_energy()),
+            (vr::FRICTION_DISSIPATED_ENERGY, s.friction_dissipation),
+            (vr::PITCH_HORN_DISPLACEMENT, w),
+            (vr::PITCH_HORN_VELOCITY, w_dot),
+            (
+                vr::RESONANCE_UNLOCKED,
+                analytic::natural_frequency_unlocked(p) / TAU,
+            ),
+            (
+                vr::RESONANCE_LOCKED,
+                analytic::natural_frequency_locked(p) / TAU,
+            ),
+        ];
+        for (r, v) in outputs {
+            values.set_real(r, v);
+        }
+        values.set_boolean(vr::ENGAGED, s.engaged);
+    }
+
+    fn do_step(
+        &mut self,
+        values: &Values,
+        time: f64,
+        step: f64,
+        log: &mut Logger,
+    ) -> Result<(), StepError> {
+        let base = self.excitation.base(values, time);
+        let log_events = log.enabled("logEvents");
+        self.device.log_events(log_events);
+        self.device
+            .step(time, step, self.solver_step, base.as_ref())
+            .map_err(|e| StepError::Error(e.to_string()))?;
+        if log_events {
+            for e in self.device.take_events() {
+                log.debug(
+                    "logEvents",
+                    &format!("t = {:.9} s: {:?}", e.time, e.transition),
+                );
+            }
+        }
+        self.time = time + step;
+        Ok(())
+    }
+
+    fn save(&self, w: &mut StateWriter) {
+        w.f64(self.start_time);
+        w.f64(self.time);
+        save_device_state(self.device.state(), w);
+    }
+
+    fn load(values: &Values, r: &mut StateReader) -> Result<Self, String> {
+        let start_time = r.f64()?;
+        let time = r.f64()?;
+        let mut model = ImpedanceDevice::new(values, start_time)?;
+        model.time = time;
+        model.device.set_state(load_device_state(r)?);
+        Ok(model)
+    }
+}
+
+fn save_device_state(s: &DeviceState, w: &mut StateWriter) {
+    for x in [s.x_a, s.v_a, s.x_c, s.v_c] {
+        w.f64(x);
+    }
+    w.bool(s.engaged);
+    w.bool(s.sticking);
+    w.i32(i32::from(s.slip_direction));
+    for x in [
+        s.time_in_contact_state,
+        s.friction_force,
+        s.friction_dissipation,
+        s.viscous_dissipation,
+        s.base_work,
+    ] {
+        w.f64(x);
+    }
+}
+
+fn load_device_state(r: &mut StateReader) -> Result<DeviceState, String> {
+    Ok(DeviceState {
+        x_a: r.f64()?,
+        v_a: r.f64()?,
+        x_c: r.f64()?,
+        v_c: r.f64()?,
+        engaged: r.bool()?,
+        sticking: r.bool()?,
+        slip_direction: i8::try_from(r.i32()?)
+            .ok()
+            .filter(|d| (-1..=1).contains(d))
+            .ok_or("serialized FMU state holds a bad slip direction")?,
+        time_in_contact_state: r.f64()?,
+        friction_force: r.f64()?,
+        friction_dissipation: r.f64()?,
+        viscous_dissipation: r.f64()?,
+        base_work: r.f64()?,
+    })
+}
