@@ -7,6 +7,7 @@ use crate::fmi::logging::Logger;
 use crate::fmi::model::Model;
 
 pub mod impedance_device;
+pub mod rotor_blade;
 
 /// One exported model.
 pub struct Entry {
@@ -27,5 +28,8 @@ fn entry<M: Model>() -> Entry {
 
 /// Every model of this binary.
 pub fn all() -> Vec<Entry> {
-    vec![entry::<impedance_device::ImpedanceDevice>()]
+    vec![
+        entry::<impedance_device::ImpedanceDevice>(),
+        entry::<rotor_blade::RotorBlade>(),
+    ]
 }

@@ -1,0 +1,1104 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="RotorBlade" guid="{23e0b2d7-b12c-4e3d-1aa6-2c3623c901a0}" description="Rotating elastic helicopter blade: nonlinear flap-lag-torsion-extension (Hodges-Dowell), finite elements, generalized-alpha" generationTool="RotorBlade fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="RotorBlade" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="N.m/m">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m2">
+      <BaseUnit kg="1" m="3" s="-2"/>
+    </Unit>
+    <Unit name="N.m3">
+      <BaseUnit kg="1" m="4" s="-2"/>
+    </Unit>
+    <Unit name="N.m4">
+      <BaseUnit kg="1" m="5" s="-2"/>
+    </Unit>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="kg/m">
+      <BaseUnit kg="1" m="-1"/>
+    </Unit>
+    <Unit name="m2">
+      <BaseUnit m="2"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="rad/m">
+      <BaseUnit m="-1" rad="1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="RotorSpeedMode">
+      <Enumeration>
+        <Item name="schedule" value="1" description="The built-in start-up: constant acceleration rotor.spinup_acceleration for rotor.spinup_duration, then constant speed"/>
+        <Item name="input" value="2" description="Rotor speed from rotor.omega_input and rotor.omega_dot_input, held over each communication step"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="InitialState">
+      <Enumeration>
+        <Item name="undeformed" value="1" description="Start undeformed and at rest relative to the hub (the seed's start-up from rest)"/>
+        <Item name="steady" value="2" description="Start from the static centrifugal equilibrium at the rotor speed of the start time"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Discrete events: device engagement and release, stick and slip"/>
+    <Category name="logStatusWarning" description="Messages of calls that return fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Messages of calls that return fmi2Discard"/>
+    <Category name="logStatusError" description="Messages of calls that return fmi2Error"/>
+    <Category name="logStatusFatal" description="Messages of calls that return fmi2Fatal"/>
+    <Category name="logCalls" description="Every FMI function call with its arguments"/>
+    <Category name="logSolver" description="Newton iterations, step halvings and tangent refreshes of each communication step"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="15" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="blade.length" valueReference="0" description="Blade length R from the root to the tip (seed: 1.1 m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="100" start="1.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="blade.mass_per_length" valueReference="1" description="Mass per unit length m (seed Appendix C)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m" min="1e-9" start="0.5788"/>
+    </ScalarVariable>
+    <ScalarVariable name="blade.EI_flap" valueReference="2" description="Flap bending stiffness EI_y' (seed Appendix C: 10.56 N m^2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m2" min="1e-9" start="10.56"/>
+    </ScalarVariable>
+    <ScalarVariable name="blade.EI_lag" valueReference="3" description="Lag (chordwise) bending stiffness EI_z'" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m2" min="1e-9" start="5988"/>
+    </ScalarVariable>
+    <ScalarVariable name="blade.GJ" valueReference="4" description="Torsional stiffness GJ" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m2" min="1e-9" start="304.7"/>
+    </ScalarVariable>
+    <ScalarVariable name="blade.EA" valueReference="5" description="Axial stiffness EA (E = 73.1 GPa times the seed's A)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="1e-9" start="1.52779e7"/>
+    </ScalarVariable>
+    <ScalarVariable name="blade.k_m1_sq" valueReference="6" description="Thickness-wise mass radius of gyration squared k_m1^2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" min="0" start="7.217e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="blade.k_m2_sq" valueReference="7" description="Chordwise mass radius of gyration squared k_m2^2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" min="0" start="4.094e-4"/>
+    </ScalarVariable>
+    <ScalarVariable name="blade.k_A_sq" valueReference="8" description="Polar radius of gyration of the area k_A^2 (trapeze effect)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" min="0" start="4.101e-4"/>
+    </ScalarVariable>
+    <ScalarVariable name="blade.cg_offset" valueReference="9" description="Centre-of-mass offset e ahead of the elastic axis" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1.722e-12"/>
+    </ScalarVariable>
+    <ScalarVariable name="blade.tension_axis_offset" valueReference="10" description="Tension-axis offset e_A ahead of the elastic axis" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1.053e-11"/>
+    </ScalarVariable>
+    <ScalarVariable name="blade.EB1" valueReference="11" description="Section constant E B1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m4" min="0" start="6.90064"/>
+    </ScalarVariable>
+    <ScalarVariable name="blade.EB2" valueReference="12" description="Section constant E B2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m3" start="3387.4539999999997"/>
+    </ScalarVariable>
+    <ScalarVariable name="blade.EC1" valueReference="13" description="Warping rigidity E C1 (seed: 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m4" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="blade.chord" valueReference="14" description="Chord c (seed: 7.53 cm)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="1e-6" start="0.0753"/>
+    </ScalarVariable>
+    <ScalarVariable name="blade.pretwist" valueReference="15" description="Built-in twist rate theta'" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="blade.elements" valueReference="16" description="Number of finite elements along the span" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="2000" start="10"/>
+    </ScalarVariable>
+    <ScalarVariable name="blade.mesh_grading" valueReference="17" description="Ratio of the tip element's length to the root element's (refines toward the root boundary layer)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1" max="1000" start="8"/>
+    </ScalarVariable>
+    <ScalarVariable name="blade.structural_damping" valueReference="18" description="Stiffness-proportional structural damping coefficient (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" max="0.999" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="hub.blade_root_offset" valueReference="19" description="Radial distance of the blade root from the shaft (seed: 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="environment.gravity" valueReference="20" description="Gravity along the hub's -Z axis (0: off, the default)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0" max="999" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor.speed_mode" valueReference="21" description="Source of the rotor speed: the built-in start-up schedule or the inputs" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="RotorSpeedMode" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor.spinup_acceleration" valueReference="22" description="Angular acceleration of the start-up schedule (seed: 20.6 rad/s^2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" min="-10000" max="10000" start="20.6"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor.spinup_duration" valueReference="23" description="Duration of the start-up; constant speed afterwards (seed: 10 s)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" start="10"/>
+    </ScalarVariable>
+    <ScalarVariable name="initial.state" valueReference="24" description="How the blade starts: undeformed at rest, or in the static equilibrium at the start speed" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="InitialState" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.step" valueReference="25" description="Largest internal time step of the generalized-alpha integrator (seed: 1 ms)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="1e-7" max="0.1" start="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.rho_inf" valueReference="26" description="Spectral radius at infinite frequency of the generalized-alpha scheme (1: no numerical damping)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.9"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.newton_tolerance" valueReference="27" description="Newton tolerance as a fraction of the blade's weight m R g" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-12" max="0.5" start="1e-4"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor.omega_input" valueReference="28" description="Rotor speed when rotor.speed_mode = input" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor.omega_dot_input" valueReference="29" description="Rotor angular acceleration when rotor.speed_mode = input" causality="input" variability="continuous">
+      <Real unit="rad/s2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tip.force_flap" valueReference="30" description="External tip force along the blade's flap axis (up)" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tip.force_lag" valueReference="31" description="External tip force along the blade's lag axis (toward the leading edge)" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[1].load_flap" valueReference="32" description="External flap load per unit length at x/R = 0.0 (interpolated linearly between stations)" causality="input" variability="continuous">
+      <Real unit="N/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[1].load_lag" valueReference="33" description="External lag load per unit length at x/R = 0.0" causality="input" variability="continuous">
+      <Real unit="N/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[1].load_pitch" valueReference="34" description="External pitching moment per unit length about the elastic axis at x/R = 0.0" causality="input" variability="continuous">
+      <Real unit="N.m/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[2].load_flap" valueReference="35" description="External flap load per unit length at x/R = 0.1 (interpolated linearly between stations)" causality="input" variability="continuous">
+      <Real unit="N/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[2].load_lag" valueReference="36" description="External lag load per unit length at x/R = 0.1" causality="input" variability="continuous">
+      <Real unit="N/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[2].load_pitch" valueReference="37" description="External pitching moment per unit length about the elastic axis at x/R = 0.1" causality="input" variability="continuous">
+      <Real unit="N.m/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[3].load_flap" valueReference="38" description="External flap load per unit length at x/R = 0.2 (interpolated linearly between stations)" causality="input" variability="continuous">
+      <Real unit="N/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[3].load_lag" valueReference="39" description="External lag load per unit length at x/R = 0.2" causality="input" variability="continuous">
+      <Real unit="N/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[3].load_pitch" valueReference="40" description="External pitching moment per unit length about the elastic axis at x/R = 0.2" causality="input" variability="continuous">
+      <Real unit="N.m/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[4].load_flap" valueReference="41" description="External flap load per unit length at x/R = 0.3 (interpolated linearly between stations)" causality="input" variability="continuous">
+      <Real unit="N/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[4].load_lag" valueReference="42" description="External lag load per unit length at x/R = 0.3" causality="input" variability="continuous">
+      <Real unit="N/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[4].load_pitch" valueReference="43" description="External pitching moment per unit length about the elastic axis at x/R = 0.3" causality="input" variability="continuous">
+      <Real unit="N.m/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[5].load_flap" valueReference="44" description="External flap load per unit length at x/R = 0.4 (interpolated linearly between stations)" causality="input" variability="continuous">
+      <Real unit="N/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[5].load_lag" valueReference="45" description="External lag load per unit length at x/R = 0.4" causality="input" variability="continuous">
+      <Real unit="N/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[5].load_pitch" valueReference="46" description="External pitching moment per unit length about the elastic axis at x/R = 0.4" causality="input" variability="continuous">
+      <Real unit="N.m/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[6].load_flap" valueReference="47" description="External flap load per unit length at x/R = 0.5 (interpolated linearly between stations)" causality="input" variability="continuous">
+      <Real unit="N/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[6].load_lag" valueReference="48" description="External lag load per unit length at x/R = 0.5" causality="input" variability="continuous">
+      <Real unit="N/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[6].load_pitch" valueReference="49" description="External pitching moment per unit length about the elastic axis at x/R = 0.5" causality="input" variability="continuous">
+      <Real unit="N.m/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[7].load_flap" valueReference="50" description="External flap load per unit length at x/R = 0.6 (interpolated linearly between stations)" causality="input" variability="continuous">
+      <Real unit="N/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[7].load_lag" valueReference="51" description="External lag load per unit length at x/R = 0.6" causality="input" variability="continuous">
+      <Real unit="N/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[7].load_pitch" valueReference="52" description="External pitching moment per unit length about the elastic axis at x/R = 0.6" causality="input" variability="continuous">
+      <Real unit="N.m/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[8].load_flap" valueReference="53" description="External flap load per unit length at x/R = 0.7 (interpolated linearly between stations)" causality="input" variability="continuous">
+      <Real unit="N/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[8].load_lag" valueReference="54" description="External lag load per unit length at x/R = 0.7" causality="input" variability="continuous">
+      <Real unit="N/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[8].load_pitch" valueReference="55" description="External pitching moment per unit length about the elastic axis at x/R = 0.7" causality="input" variability="continuous">
+      <Real unit="N.m/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[9].load_flap" valueReference="56" description="External flap load per unit length at x/R = 0.8 (interpolated linearly between stations)" causality="input" variability="continuous">
+      <Real unit="N/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[9].load_lag" valueReference="57" description="External lag load per unit length at x/R = 0.8" causality="input" variability="continuous">
+      <Real unit="N/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[9].load_pitch" valueReference="58" description="External pitching moment per unit length about the elastic axis at x/R = 0.8" causality="input" variability="continuous">
+      <Real unit="N.m/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[10].load_flap" valueReference="59" description="External flap load per unit length at x/R = 0.9 (interpolated linearly between stations)" causality="input" variability="continuous">
+      <Real unit="N/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[10].load_lag" valueReference="60" description="External lag load per unit length at x/R = 0.9" causality="input" variability="continuous">
+      <Real unit="N/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[10].load_pitch" valueReference="61" description="External pitching moment per unit length about the elastic axis at x/R = 0.9" causality="input" variability="continuous">
+      <Real unit="N.m/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[11].load_flap" valueReference="62" description="External flap load per unit length at x/R = 1.0 (interpolated linearly between stations)" causality="input" variability="continuous">
+      <Real unit="N/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[11].load_lag" valueReference="63" description="External lag load per unit length at x/R = 1.0" causality="input" variability="continuous">
+      <Real unit="N/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[11].load_pitch" valueReference="64" description="External pitching moment per unit length about the elastic axis at x/R = 1.0" causality="input" variability="continuous">
+      <Real unit="N.m/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor.omega" valueReference="65" description="Rotor speed Omega" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor.azimuth" valueReference="66" description="Rotor azimuth psi (not wrapped)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="tip.axial" valueReference="67" description="Elastic axial displacement u of the tip" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tip.lag" valueReference="68" description="Lag deflection v of the tip" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tip.flap" valueReference="69" description="Flap deflection w of the tip" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tip.twist" valueReference="70" description="Elastic twist phi of the tip" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="root.tension" valueReference="71" description="Tension at the root, from equilibrium of the whole blade" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="root.lag_shear" valueReference="72" description="Lag shear force at the root" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="root.flap_shear" valueReference="73" description="Flap shear force at the root" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="root.torque" valueReference="74" description="Torque about the elastic axis at the root" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="root.flap_moment" valueReference="75" description="Flap bending moment at the root" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="root.lag_moment" valueReference="76" description="Lag bending moment at the root" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="hub.force_x" valueReference="77" description="Force of the blade on the hub, hub X (aft)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="hub.force_y" valueReference="78" description="Force of the blade on the hub, hub Y (starboard)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="hub.force_z" valueReference="79" description="Force of the blade on the hub, hub Z (up)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="hub.moment_x" valueReference="80" description="Moment of the blade on the hub about its centre, hub X" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="hub.moment_y" valueReference="81" description="Moment of the blade on the hub about its centre, hub Y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="hub.moment_z" valueReference="82" description="Moment of the blade on the hub about its centre, hub Z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.kinetic" valueReference="83" description="Kinetic energy of the blade's absolute motion" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.strain" valueReference="84" description="Strain energy of the blade" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.rotating_frame" valueReference="85" description="Energy in the rotating frame T2 - T0 + U (conserved at constant speed without damping or loads)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[1].flap" valueReference="86" description="Flap deflection w at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[1].lag" valueReference="87" description="Lag deflection v at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[1].twist" valueReference="88" description="Elastic twist phi at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[1].flap_moment" valueReference="89" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[1].lag_moment" valueReference="90" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[1].flap_shear" valueReference="91" description="Flap shear force at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[1].lag_shear" valueReference="92" description="Lag shear force at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[1].torque" valueReference="93" description="Torque about the elastic axis at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[1].tension" valueReference="94" description="Tension at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[1].flap_moment_nd" valueReference="95" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="station[1].flap_shear_nd" valueReference="96" description="Flap shear / (m Omega^2 R) at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="station[1].lag_moment_nd" valueReference="97" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="station[1].lag_shear_nd" valueReference="98" description="Lag shear / (m Omega^2 R) at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="station[2].flap" valueReference="99" description="Flap deflection w at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[2].lag" valueReference="100" description="Lag deflection v at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[2].twist" valueReference="101" description="Elastic twist phi at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[2].flap_moment" valueReference="102" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[2].lag_moment" valueReference="103" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[2].flap_shear" valueReference="104" description="Flap shear force at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[2].lag_shear" valueReference="105" description="Lag shear force at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[2].torque" valueReference="106" description="Torque about the elastic axis at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[2].tension" valueReference="107" description="Tension at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[2].flap_moment_nd" valueReference="108" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="station[2].flap_shear_nd" valueReference="109" description="Flap shear / (m Omega^2 R) at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="station[2].lag_moment_nd" valueReference="110" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="station[2].lag_shear_nd" valueReference="111" description="Lag shear / (m Omega^2 R) at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="station[3].flap" valueReference="112" description="Flap deflection w at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[3].lag" valueReference="113" description="Lag deflection v at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[3].twist" valueReference="114" description="Elastic twist phi at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[3].flap_moment" valueReference="115" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[3].lag_moment" valueReference="116" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[3].flap_shear" valueReference="117" description="Flap shear force at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[3].lag_shear" valueReference="118" description="Lag shear force at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[3].torque" valueReference="119" description="Torque about the elastic axis at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[3].tension" valueReference="120" description="Tension at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[3].flap_moment_nd" valueReference="121" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="station[3].flap_shear_nd" valueReference="122" description="Flap shear / (m Omega^2 R) at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="station[3].lag_moment_nd" valueReference="123" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="station[3].lag_shear_nd" valueReference="124" description="Lag shear / (m Omega^2 R) at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="station[4].flap" valueReference="125" description="Flap deflection w at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[4].lag" valueReference="126" description="Lag deflection v at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[4].twist" valueReference="127" description="Elastic twist phi at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[4].flap_moment" valueReference="128" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[4].lag_moment" valueReference="129" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[4].flap_shear" valueReference="130" description="Flap shear force at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[4].lag_shear" valueReference="131" description="Lag shear force at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[4].torque" valueReference="132" description="Torque about the elastic axis at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[4].tension" valueReference="133" description="Tension at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[4].flap_moment_nd" valueReference="134" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="station[4].flap_shear_nd" valueReference="135" description="Flap shear / (m Omega^2 R) at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="station[4].lag_moment_nd" valueReference="136" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="station[4].lag_shear_nd" valueReference="137" description="Lag shear / (m Omega^2 R) at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="station[5].flap" valueReference="138" description="Flap deflection w at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[5].lag" valueReference="139" description="Lag deflection v at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[5].twist" valueReference="140" description="Elastic twist phi at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[5].flap_moment" valueReference="141" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[5].lag_moment" valueReference="142" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[5].flap_shear" valueReference="143" description="Flap shear force at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[5].lag_shear" valueReference="144" description="Lag shear force at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[5].torque" valueReference="145" description="Torque about the elastic axis at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[5].tension" valueReference="146" description="Tension at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[5].flap_moment_nd" valueReference="147" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="station[5].flap_shear_nd" valueReference="148" description="Flap shear / (m Omega^2 R) at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="station[5].lag_moment_nd" valueReference="149" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="station[5].lag_shear_nd" valueReference="150" description="Lag shear / (m Omega^2 R) at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="station[6].flap" valueReference="151" description="Flap deflection w at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[6].lag" valueReference="152" description="Lag deflection v at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[6].twist" valueReference="153" description="Elastic twist phi at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[6].flap_moment" valueReference="154" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[6].lag_moment" valueReference="155" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[6].flap_shear" valueReference="156" description="Flap shear force at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[6].lag_shear" valueReference="157" description="Lag shear force at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[6].torque" valueReference="158" description="Torque about the elastic axis at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[6].tension" valueReference="159" description="Tension at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[6].flap_moment_nd" valueReference="160" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="station[6].flap_shear_nd" valueReference="161" description="Flap shear / (m Omega^2 R) at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="station[6].lag_moment_nd" valueReference="162" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="station[6].lag_shear_nd" valueReference="163" description="Lag shear / (m Omega^2 R) at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="station[7].flap" valueReference="164" description="Flap deflection w at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[7].lag" valueReference="165" description="Lag deflection v at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[7].twist" valueReference="166" description="Elastic twist phi at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[7].flap_moment" valueReference="167" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[7].lag_moment" valueReference="168" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[7].flap_shear" valueReference="169" description="Flap shear force at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[7].lag_shear" valueReference="170" description="Lag shear force at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[7].torque" valueReference="171" description="Torque about the elastic axis at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[7].tension" valueReference="172" description="Tension at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[7].flap_moment_nd" valueReference="173" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="station[7].flap_shear_nd" valueReference="174" description="Flap shear / (m Omega^2 R) at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="station[7].lag_moment_nd" valueReference="175" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="station[7].lag_shear_nd" valueReference="176" description="Lag shear / (m Omega^2 R) at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="station[8].flap" valueReference="177" description="Flap deflection w at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[8].lag" valueReference="178" description="Lag deflection v at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[8].twist" valueReference="179" description="Elastic twist phi at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[8].flap_moment" valueReference="180" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[8].lag_moment" valueReference="181" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[8].flap_shear" valueReference="182" description="Flap shear force at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[8].lag_shear" valueReference="183" description="Lag shear force at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[8].torque" valueReference="184" description="Torque about the elastic axis at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[8].tension" valueReference="185" description="Tension at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[8].flap_moment_nd" valueReference="186" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="station[8].flap_shear_nd" valueReference="187" description="Flap shear / (m Omega^2 R) at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="station[8].lag_moment_nd" valueReference="188" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="station[8].lag_shear_nd" valueReference="189" description="Lag shear / (m Omega^2 R) at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="station[9].flap" valueReference="190" description="Flap deflection w at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[9].lag" valueReference="191" description="Lag deflection v at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[9].twist" valueReference="192" description="Elastic twist phi at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[9].flap_moment" valueReference="193" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[9].lag_moment" valueReference="194" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[9].flap_shear" valueReference="195" description="Flap shear force at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[9].lag_shear" valueReference="196" description="Lag shear force at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[9].torque" valueReference="197" description="Torque about the elastic axis at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[9].tension" valueReference="198" description="Tension at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[9].flap_moment_nd" valueReference="199" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="station[9].flap_shear_nd" valueReference="200" description="Flap shear / (m Omega^2 R) at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="station[9].lag_moment_nd" valueReference="201" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="station[9].lag_shear_nd" valueReference="202" description="Lag shear / (m Omega^2 R) at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="station[10].flap" valueReference="203" description="Flap deflection w at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[10].lag" valueReference="204" description="Lag deflection v at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[10].twist" valueReference="205" description="Elastic twist phi at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[10].flap_moment" valueReference="206" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[10].lag_moment" valueReference="207" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[10].flap_shear" valueReference="208" description="Flap shear force at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[10].lag_shear" valueReference="209" description="Lag shear force at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[10].torque" valueReference="210" description="Torque about the elastic axis at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[10].tension" valueReference="211" description="Tension at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[10].flap_moment_nd" valueReference="212" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="station[10].flap_shear_nd" valueReference="213" description="Flap shear / (m Omega^2 R) at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="station[10].lag_moment_nd" valueReference="214" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="station[10].lag_shear_nd" valueReference="215" description="Lag shear / (m Omega^2 R) at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="station[11].flap" valueReference="216" description="Flap deflection w at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[11].lag" valueReference="217" description="Lag deflection v at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[11].twist" valueReference="218" description="Elastic twist phi at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[11].flap_moment" valueReference="219" description="Flap bending moment, from equilibrium of the part outboard at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[11].lag_moment" valueReference="220" description="Lag bending moment, from equilibrium of the part outboard at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[11].flap_shear" valueReference="221" description="Flap shear force at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[11].lag_shear" valueReference="222" description="Lag shear force at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[11].torque" valueReference="223" description="Torque about the elastic axis at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[11].tension" valueReference="224" description="Tension at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[11].flap_moment_nd" valueReference="225" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="station[11].flap_shear_nd" valueReference="226" description="Flap shear / (m Omega^2 R) at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="station[11].lag_moment_nd" valueReference="227" description="Lag bending moment / (m Omega^2 R^2) at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="station[11].lag_shear_nd" valueReference="228" description="Lag shear / (m Omega^2 R) at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="66" dependencies="" dependenciesKind=""/>
+      <Unknown index="67" dependencies="" dependenciesKind=""/>
+      <Unknown index="68" dependencies="" dependenciesKind=""/>
+      <Unknown index="69" dependencies="" dependenciesKind=""/>
+      <Unknown index="70" dependencies="" dependenciesKind=""/>
+      <Unknown index="71" dependencies="" dependenciesKind=""/>
+      <Unknown index="72" dependencies="" dependenciesKind=""/>
+      <Unknown index="73" dependencies="" dependenciesKind=""/>
+      <Unknown index="74" dependencies="" dependenciesKind=""/>
+      <Unknown index="75" dependencies="" dependenciesKind=""/>
+      <Unknown index="76" dependencies="" dependenciesKind=""/>
+      <Unknown index="77" dependencies="" dependenciesKind=""/>
+      <Unknown index="78" dependencies="" dependenciesKind=""/>
+      <Unknown index="79" dependencies="" dependenciesKind=""/>
+      <Unknown index="80" dependencies="" dependenciesKind=""/>
+      <Unknown index="81" dependencies="" dependenciesKind=""/>
+      <Unknown index="82" dependencies="" dependenciesKind=""/>
+      <Unknown index="83" dependencies="" dependenciesKind=""/>
+      <Unknown index="84" dependencies="" dependenciesKind=""/>
+      <Unknown index="85" dependencies="" dependenciesKind=""/>
+      <Unknown index="86" dependencies="" dependenciesKind=""/>
+      <Unknown index="87" dependencies="" dependenciesKind=""/>
+      <Unknown index="88" dependencies="" dependenciesKind=""/>
+      <Unknown index="89" dependencies="" dependenciesKind=""/>
+      <Unknown index="90" dependencies="" dependenciesKind=""/>
+      <Unknown index="91" dependencies="" dependenciesKind=""/>
+      <Unknown index="92" dependencies="" dependenciesKind=""/>
+      <Unknown index="93" dependencies="" dependenciesKind=""/>
+      <Unknown index="94" dependencies="" dependenciesKind=""/>
+      <Unknown index="95" dependencies="" dependenciesKind=""/>
+      <Unknown index="96" dependencies="" dependenciesKind=""/>
+      <Unknown index="97" dependencies="" dependenciesKind=""/>
+      <Unknown index="98" dependencies="" dependenciesKind=""/>
+      <Unknown index="99" dependencies="" dependenciesKind=""/>
+      <Unknown index="100" dependencies="" dependenciesKind=""/>
+      <Unknown index="101" dependencies="" dependenciesKind=""/>
+      <Unknown index="102" dependencies="" dependenciesKind=""/>
+      <Unknown index="103" dependencies="" dependenciesKind=""/>
+      <Unknown index="104" dependencies="" dependenciesKind=""/>
+      <Unknown index="105" dependencies="" dependenciesKind=""/>
+      <Unknown index="106" dependencies="" dependenciesKind=""/>
+      <Unknown index="107" dependencies="" dependenciesKind=""/>
+      <Unknown index="108" dependencies="" dependenciesKind=""/>
+      <Unknown index="109" dependencies="" dependenciesKind=""/>
+      <Unknown index="110" dependencies="" dependenciesKind=""/>
+      <Unknown index="111" dependencies="" dependenciesKind=""/>
+      <Unknown index="112" dependencies="" dependenciesKind=""/>
+      <Unknown index="113" dependencies="" dependenciesKind=""/>
+      <Unknown index="114" dependencies="" dependenciesKind=""/>
+      <Unknown index="115" dependencies="" dependenciesKind=""/>
+      <Unknown index="116" dependencies="" dependenciesKind=""/>
+      <Unknown index="117" dependencies="" dependenciesKind=""/>
+      <Unknown index="118" dependencies="" dependenciesKind=""/>
+      <Unknown index="119" dependencies="" dependenciesKind=""/>
+      <Unknown index="120" dependencies="" dependenciesKind=""/>
+      <Unknown index="121" dependencies="" dependenciesKind=""/>
+      <Unknown index="122" dependencies="" dependenciesKind=""/>
+      <Unknown index="123" dependencies="" dependenciesKind=""/>
+      <Unknown index="124" dependencies="" dependenciesKind=""/>
+      <Unknown index="125" dependencies="" dependenciesKind=""/>
+      <Unknown index="126" dependencies="" dependenciesKind=""/>
+      <Unknown index="127" dependencies="" dependenciesKind=""/>
+      <Unknown index="128" dependencies="" dependenciesKind=""/>
+      <Unknown index="129" dependencies="" dependenciesKind=""/>
+      <Unknown index="130" dependencies="" dependenciesKind=""/>
+      <Unknown index="131" dependencies="" dependenciesKind=""/>
+      <Unknown index="132" dependencies="" dependenciesKind=""/>
+      <Unknown index="133" dependencies="" dependenciesKind=""/>
+      <Unknown index="134" dependencies="" dependenciesKind=""/>
+      <Unknown index="135" dependencies="" dependenciesKind=""/>
+      <Unknown index="136" dependencies="" dependenciesKind=""/>
+      <Unknown index="137" dependencies="" dependenciesKind=""/>
+      <Unknown index="138" dependencies="" dependenciesKind=""/>
+      <Unknown index="139" dependencies="" dependenciesKind=""/>
+      <Unknown index="140" dependencies="" dependenciesKind=""/>
+      <Unknown index="141" dependencies="" dependenciesKind=""/>
+      <Unknown index="142" dependencies="" dependenciesKind=""/>
+      <Unknown index="143" dependencies="" dependenciesKind=""/>
+      <Unknown index="144" dependencies="" dependenciesKind=""/>
+      <Unknown index="145" dependencies="" dependenciesKind=""/>
+      <Unknown index="146" dependencies="" dependenciesKind=""/>
+      <Unknown index="147" dependencies="" dependenciesKind=""/>
+      <Unknown index="148" dependencies="" dependenciesKind=""/>
+      <Unknown index="149" dependencies="" dependenciesKind=""/>
+      <Unknown index="150" dependencies="" dependenciesKind=""/>
+      <Unknown index="151" dependencies="" dependenciesKind=""/>
+      <Unknown index="152" dependencies="" dependenciesKind=""/>
+      <Unknown index="153" dependencies="" dependenciesKind=""/>
+      <Unknown index="154" dependencies="" dependenciesKind=""/>
+      <Unknown index="155" dependencies="" dependenciesKind=""/>
+      <Unknown index="156" dependencies="" dependenciesKind=""/>
+      <Unknown index="157" dependencies="" dependenciesKind=""/>
+      <Unknown index="158" dependencies="" dependenciesKind=""/>
+      <Unknown index="159" dependencies="" dependenciesKind=""/>
+      <Unknown index="160" dependencies="" dependenciesKind=""/>
+      <Unknown index="161" dependencies="" dependenciesKind=""/>
+      <Unknown index="162" dependencies="" dependenciesKind=""/>
+      <Unknown index="163" dependencies="" dependenciesKind=""/>
+      <Unknown index="164" dependencies="" dependenciesKind=""/>
+      <Unknown index="165" dependencies="" dependenciesKind=""/>
+      <Unknown index="166" dependencies="" dependenciesKind=""/>
+      <Unknown index="167" dependencies="" dependenciesKind=""/>
+      <Unknown index="168" dependencies="" dependenciesKind=""/>
+      <Unknown index="169" dependencies="" dependenciesKind=""/>
+      <Unknown index="170" dependencies="" dependenciesKind=""/>
+      <Unknown index="171" dependencies="" dependenciesKind=""/>
+      <Unknown index="172" dependencies="" dependenciesKind=""/>
+      <Unknown index="173" dependencies="" dependenciesKind=""/>
+      <Unknown index="174" dependencies="" dependenciesKind=""/>
+      <Unknown index="175" dependencies="" dependenciesKind=""/>
+      <Unknown index="176" dependencies="" dependenciesKind=""/>
+      <Unknown index="177" dependencies="" dependenciesKind=""/>
+      <Unknown index="178" dependencies="" dependenciesKind=""/>
+      <Unknown index="179" dependencies="" dependenciesKind=""/>
+      <Unknown index="180" dependencies="" dependenciesKind=""/>
+      <Unknown index="181" dependencies="" dependenciesKind=""/>
+      <Unknown index="182" dependencies="" dependenciesKind=""/>
+      <Unknown index="183" dependencies="" dependenciesKind=""/>
+      <Unknown index="184" dependencies="" dependenciesKind=""/>
+      <Unknown index="185" dependencies="" dependenciesKind=""/>
+      <Unknown index="186" dependencies="" dependenciesKind=""/>
+      <Unknown index="187" dependencies="" dependenciesKind=""/>
+      <Unknown index="188" dependencies="" dependenciesKind=""/>
+      <Unknown index="189" dependencies="" dependenciesKind=""/>
+      <Unknown index="190" dependencies="" dependenciesKind=""/>
+      <Unknown index="191" dependencies="" dependenciesKind=""/>
+      <Unknown index="192" dependencies="" dependenciesKind=""/>
+      <Unknown index="193" dependencies="" dependenciesKind=""/>
+      <Unknown index="194" dependencies="" dependenciesKind=""/>
+      <Unknown index="195" dependencies="" dependenciesKind=""/>
+      <Unknown index="196" dependencies="" dependenciesKind=""/>
+      <Unknown index="197" dependencies="" dependenciesKind=""/>
+      <Unknown index="198" dependencies="" dependenciesKind=""/>
+      <Unknown index="199" dependencies="" dependenciesKind=""/>
+      <Unknown index="200" dependencies="" dependenciesKind=""/>
+      <Unknown index="201" dependencies="" dependenciesKind=""/>
+      <Unknown index="202" dependencies="" dependenciesKind=""/>
+      <Unknown index="203" dependencies="" dependenciesKind=""/>
+      <Unknown index="204" dependencies="" dependenciesKind=""/>
+      <Unknown index="205" dependencies="" dependenciesKind=""/>
+      <Unknown index="206" dependencies="" dependenciesKind=""/>
+      <Unknown index="207" dependencies="" dependenciesKind=""/>
+      <Unknown index="208" dependencies="" dependenciesKind=""/>
+      <Unknown index="209" dependencies="" dependenciesKind=""/>
+      <Unknown index="210" dependencies="" dependenciesKind=""/>
+      <Unknown index="211" dependencies="" dependenciesKind=""/>
+      <Unknown index="212" dependencies="" dependenciesKind=""/>
+      <Unknown index="213" dependencies="" dependenciesKind=""/>
+      <Unknown index="214" dependencies="" dependenciesKind=""/>
+      <Unknown index="215" dependencies="" dependenciesKind=""/>
+      <Unknown index="216" dependencies="" dependenciesKind=""/>
+      <Unknown index="217" dependencies="" dependenciesKind=""/>
+      <Unknown index="218" dependencies="" dependenciesKind=""/>
+      <Unknown index="219" dependencies="" dependenciesKind=""/>
+      <Unknown index="220" dependencies="" dependenciesKind=""/>
+      <Unknown index="221" dependencies="" dependenciesKind=""/>
+      <Unknown index="222" dependencies="" dependenciesKind=""/>
+      <Unknown index="223" dependencies="" dependenciesKind=""/>
+      <Unknown index="224" dependencies="" dependenciesKind=""/>
+      <Unknown index="225" dependencies="" dependenciesKind=""/>
+      <Unknown index="226" dependencies="" dependenciesKind=""/>
+      <Unknown index="227" dependencies="" dependenciesKind=""/>
+      <Unknown index="228" dependencies="" dependenciesKind=""/>
+      <Unknown index="229" dependencies="" dependenciesKind=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
+      <Unknown index="158"/>
+      <Unknown index="159"/>
+      <Unknown index="160"/>
+      <Unknown index="161"/>
+      <Unknown index="162"/>
+      <Unknown index="163"/>
+      <Unknown index="164"/>
+      <Unknown index="165"/>
+      <Unknown index="166"/>
+      <Unknown index="167"/>
+      <Unknown index="168"/>
+      <Unknown index="169"/>
+      <Unknown index="170"/>
+      <Unknown index="171"/>
+      <Unknown index="172"/>
+      <Unknown index="173"/>
+      <Unknown index="174"/>
+      <Unknown index="175"/>
+      <Unknown index="176"/>
+      <Unknown index="177"/>
+      <Unknown index="178"/>
+      <Unknown index="179"/>
+      <Unknown index="180"/>
+      <Unknown index="181"/>
+      <Unknown index="182"/>
+      <Unknown index="183"/>
+      <Unknown index="184"/>
+      <Unknown index="185"/>
+      <Unknown index="186"/>
+      <Unknown index="187"/>
+      <Unknown index="188"/>
+      <Unknown index="189"/>
+      <Unknown index="190"/>
+      <Unknown index="191"/>
+      <Unknown index="192"/>
+      <Unknown index="193"/>
+      <Unknown index="194"/>
+      <Unknown index="195"/>
+      <Unknown index="196"/>
+      <Unknown index="197"/>
+      <Unknown index="198"/>
+      <Unknown index="199"/>
+      <Unknown index="200"/>
+      <Unknown index="201"/>
+      <Unknown index="202"/>
+      <Unknown index="203"/>
+      <Unknown index="204"/>
+      <Unknown index="205"/>
+      <Unknown index="206"/>
+      <Unknown index="207"/>
+      <Unknown index="208"/>
+      <Unknown index="209"/>
+      <Unknown index="210"/>
+      <Unknown index="211"/>
+      <Unknown index="212"/>
+      <Unknown index="213"/>
+      <Unknown index="214"/>
+      <Unknown index="215"/>
+      <Unknown index="216"/>
+      <Unknown index="217"/>
+      <Unknown index="218"/>
+      <Unknown index="219"/>
+      <Unknown index="220"/>
+      <Unknown index="221"/>
+      <Unknown index="222"/>
+      <Unknown index="223"/>
+      <Unknown index="224"/>
+      <Unknown index="225"/>
+      <Unknown index="226"/>
+      <Unknown index="227"/>
+      <Unknown index="228"/>
+      <Unknown index="229"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

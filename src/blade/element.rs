@@ -1,0 +1,538 @@
+//! The beam element: internal and inertial generalized forces of one element (MODEL.md
+//! sections 2 and 3), generic over the scalar so that the same code gives the residual (`f64`)
+//! and its exact Jacobians ([`Dual`](super::scalar::Dual)).
+//!
+//! Degrees of freedom per node: `[u, u', v, v', w, w', phi, phi']` (extension, lag, flap,
+//! elastic twist, each with its slope), so an element has 16.
+//!
+//! **Strain energy** per unit length (Hodges & Dowell moderate deflection, seed Eqs. 9-13),
+//! with `theta_hat = theta + phi`, `c, s = cos, sin theta_hat`:
+//! - axial strain `eps = u' + v'^2/2 + w'^2/2`, trapeze term `tau = theta' phi' + phi'^2/2`,
+//! - section curvatures `kz = v'' c + w'' s` (lag, about the section's normal axis) and
+//!   `ky = w'' c - v'' s` (flap, about the chord),
+//! - `2 U' = EA eps^2 + 2 EA k_A^2 eps tau + EB1 tau^2 + EI_z' kz^2 + EI_y' ky^2
+//!   - 2 EA e_A eps kz - 2 EB2 tau kz + GJ phi'^2 + EC1 phi''^2`.
+//!
+//! Its derivatives are the seed's resultants: tension `N = dU'/d eps` (Eq. 10), `M_z' = dU'/dkz`
+//! (Eq. 13), `M_y' = -dU'/dky` (Eq. 12), and the torque of Eq. 11. The weak form (Hamilton's
+//! principle) is `delta U` of that density, term by term.
+//!
+//! **Inertia**: a point of the section is `r = r_c + eta e2 + xi e3` with the axis point
+//! `r_c = (x + u, v, w)` and the seed's section vectors
+//! `e2 = (-(v' c + w' s), c, s)`, `e3 = (v' s - w' c, -s, c)` (warping displacement neglected).
+//! Its exact acceleration `a = a0 + alpha x r + omega x (omega x r) + 2 omega x r' + r''`
+//! (kinematics module) integrated over the section with `m`, `m e`, `m k_m2^2` (chordwise) and
+//! `m k_m1^2` (thickness-wise) gives the virtual work `int rho a . delta r dA` in closed form;
+//! since `delta r` is the exact variation of the same field, this is Lagrange's equations of the
+//! assumed field, with all centrifugal, Coriolis and Euler terms, and energy-consistent.
+
+use super::hermite::Element;
+use super::kinematics::FrameMotion;
+use super::scalar::{Real, V3};
+use super::section::SectionProperties;
+
+/// Section constants in the form the element uses.
+#[derive(Clone, Copy, Debug)]
+pub struct SectionConstants {
+    pub m: f64,
+    pub me: f64,
+    pub mk1: f64,
+    pub mk2: f64,
+    pub ea: f64,
+    pub ea_ka2: f64,
+    pub ea_ea: f64,
+    pub eb1: f64,
+    pub eb2: f64,
+    pub ei_flap: f64,
+    pub ei_lag: f64,
+    pub gj: f64,
+    pub ec1: f64,
+    pub pretwist: f64,
+    /// Stiffness-proportional (Kelvin-Voigt) damping coefficient, s.
+    pub damping: f64,
+}
+
+impl SectionConstants {
+    pub fn new(s: &SectionProperties, damping: f64) -> Self {
+        Self {
+            m: s.mass_per_length,
+            me: s.mass_per_length * s.cg_offset,
+            mk1: s.mass_per_length * s.k_m1_sq,
+            mk2: s.mass_per_length * s.k_m2_sq,
+            ea: s.ea,
+            ea_ka2: s.ea * s.k_a_sq,
+            ea_ea: s.ea * s.tension_axis_offset,
+            eb1: s.eb1,
+            eb2: s.eb2,
+            ei_flap: s.ei_flap,
+            ei_lag: s.ei_lag,
+            gj: s.gj,
+            ec1: s.ec1,
+            pretwist: s.pretwist,
+            damping,
+        }
+    }
+}
+
+/// Everything prescribed at one instant: frame motion and the root pitch (rigid pitch link).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Drive {
+    pub frame: FrameMotion,
+    /// Root pitch theta_root, its rate and acceleration (rad, rad/s, rad/s^2).
+    pub pitch: [f64; 3],
+}
+
+impl Drive {
+    /// The acceleration of the frame origin minus gravity: the uniform part of `a`.
+    fn origin_acceleration(&self) -> [f64; 3] {
+        let f = &self.frame;
+        [
+            f.acceleration[0] - f.gravity[0],
+            f.acceleration[1] - f.gravity[1],
+            f.acceleration[2] - f.gravity[2],
+        ]
+    }
+}
+
+pub const U: usize = 0;
+pub const V: usize = 1;
+pub const W: usize = 2;
+pub const PHI: usize = 3;
+
+#[inline(always)]
+fn interp<T: Real>(q: &[T; 16], field: usize, n: &[f64; 4]) -> T {
+    q[2 * field] * n[0]
+        + q[2 * field + 1] * n[1]
+        + q[8 + 2 * field] * n[2]
+        + q[9 + 2 * field] * n[3]
+}
+
+#[inline(always)]
+fn scatter<T: Real>(
+    out: &mut [T; 16],
+    field: usize,
+    g: &super::hermite::GaussPoint,
+    f0: T,
+    f1: T,
+    f2: Option<T>,
+) {
+    let idx = [2 * field, 2 * field + 1, 8 + 2 * field, 9 + 2 * field];
+    for k in 0..4 {
+        let mut v = f0 * g.n[k] + f1 * g.n1[k];
+        if let Some(f2) = f2 {
+            v += f2 * g.n2[k];
+        }
+        out[idx[k]] += v * g.weight;
+    }
+}
+
+/// `alpha x r + omega x (omega x r) + 2 omega x r' + r''`.
+#[inline(always)]
+fn relative_acceleration<T: Real>(f: &FrameMotion, r: V3<T>, rd: V3<T>, rdd: V3<T>) -> V3<T> {
+    let wr = r.crossed_by(&f.omega);
+    r.crossed_by(&f.alpha)
+        .plus(wr.crossed_by(&f.omega))
+        .plus(rd.crossed_by(&f.omega).scale(2.0))
+        .plus(rdd)
+}
+
+/// The kinematics of the section at one point, shared by forces and energies.
+struct SectionKinematics<T> {
+    c: T,
+    s: T,
+    rc: V3<T>,
+    rcd: V3<T>,
+    e2: V3<T>,
+    e3: V3<T>,
+    ed2: V3<T>,
+    ed3: V3<T>,
+}
+
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn section_kinematics<T: Real>(
+    x: f64,
+    theta: f64,
+    theta_rate: f64,
+    u: T,
+    v: T,
+    w: T,
+    v1: T,
+    w1: T,
+    phi: T,
+    ud: T,
+    vd: T,
+    wd: T,
+    vd1: T,
+    wd1: T,
+    phid: T,
+) -> (SectionKinematics<T>, T) {
+    let (s, c) = (phi + theta).sin_cos();
+    let p = phid + theta_rate;
+    let e2x = -(v1 * c + w1 * s);
+    let e3x = v1 * s - w1 * c;
+    let e2 = V3::new(e2x, c, s);
+    let e3 = V3::new(e3x, -s, c);
+    let ed2 = V3::new(-(vd1 * c + wd1 * s) + p * e3x, -(p * s), p * c);
+    let ed3 = V3::new(vd1 * s - wd1 * c - p * e2x, -(p * c), -(p * s));
+    (
+        SectionKinematics {
+            c,
+            s,
+            rc: V3::new(u + x, v, w),
+            rcd: V3::new(ud, vd, wd),
+            e2,
+            e3,
+            ed2,
+            ed3,
+        },
+        p,
+    )
+}
+
+/// Internal plus inertial generalized forces of one element (external loads excluded):
+/// `out = int [delta U' + rho a . delta r] dx` per element degree of freedom.
+pub fn element_forces<T: Real>(
+    el: &Element,
+    sc: &SectionConstants,
+    drive: &Drive,
+    q: &[T; 16],
+    qd: &[T; 16],
+    qdd: &[T; 16],
+    out: &mut [T; 16],
+) {
+    for o in out.iter_mut() {
+        *o = T::cst(0.0);
+    }
+    let f = &drive.frame;
+    let a0 = drive.origin_acceleration();
+    let damped = sc.damping > 0.0;
+    for g in &el.gauss {
+        let (n, n1, n2) = (&g.n, &g.n1, &g.n2);
+        let u = interp(q, U, n);
+        let u1 = interp(q, U, n1);
+        let v = interp(q, V, n);
+        let v1 = interp(q, V, n1);
+        let v2 = interp(q, V, n2);
+        let w = interp(q, W, n);
+        let w1 = interp(q, W, n1);
+        let w2 = interp(q, W, n2);
+        let phi = interp(q, PHI, n);
+        let phi1 = interp(q, PHI, n1);
+        let phi2 = interp(q, PHI, n2);
+        let ud = interp(qd, U, n);
+        let vd = interp(qd, V, n);
+        let vd1 = interp(qd, V, n1);
+        let wd = interp(qd, W, n);
+        let wd1 = interp(qd, W, n1);
+        let phid = interp(qd, PHI, n);
+        let udd = interp(qdd, U, n);
+        let vdd = interp(qdd, V, n);
+        let vdd1 = interp(qdd, V, n1);
+        let wdd = interp(qdd, W, n);
+        let wdd1 = interp(qdd, W, n1);
+        let phidd = interp(qdd, PHI, n);
+
+        let theta = drive.pitch[0] + sc.pretwist * g.x;
+        let (k, p) = section_kinematics(
+            g.x,
+            theta,
+            drive.pitch[1],
+            u,
+            v,
+            w,
+            v1,
+            w1,
+            phi,
+            ud,
+            vd,
+            wd,
+            vd1,
+            wd1,
+            phid,
+        );
+        let (c, s) = (k.c, k.s);
+        let pd = phidd + drive.pitch[2];
+        let pp = p * p;
+        // Second derivatives of the section vectors.
+        let edd2 = V3::new(
+            -(vdd1 * c + wdd1 * s) + p * (vd1 * s - wd1 * c) + pd * k.e3.x + p * k.ed3.x,
+            -(pd * s) - pp * c,
+            pd * c - pp * s,
+        );
+        let edd3 = V3::new(
+            vdd1 * s - wdd1 * c + p * (vd1 * c + wd1 * s) - pd * k.e2.x - p * k.ed2.x,
+            pp * s - pd * c,
+            -(pd * s) - pp * c,
+        );
+        let rcdd = V3::new(udd, vdd, wdd);
+        let mut ac = relative_acceleration(f, k.rc, k.rcd, rcdd);
+        ac.x = ac.x + a0[0];
+        ac.y = ac.y + a0[1];
+        ac.z = ac.z + a0[2];
+        let a2 = relative_acceleration(f, k.e2, k.ed2, edd2);
+        let a3 = relative_acceleration(f, k.e3, k.ed3, edd3);
+
+        // Inertial coefficients of delta u, v, w, v', w', phi.
+        let big_a = ac.scale(sc.me).plus(a2.scale(sc.mk2));
+        let big_b = a3.scale(sc.mk1);
+        let fu = ac.x * sc.m + a2.x * sc.me;
+        let fv = ac.y * sc.m + a2.y * sc.me;
+        let fw = ac.z * sc.m + a2.z * sc.me;
+        let fv1 = big_b.x * s - big_a.x * c;
+        let fw1 = -(big_a.x * s) - big_b.x * c;
+        let fphi = big_a.dot(k.e3) - big_b.dot(k.e2);
+
+        // Strains and resultants.
+        let tw = phi1 + sc.pretwist;
+        let mut eps = u1 + (v1 * v1 + w1 * w1) * 0.5;
+        let mut tau = phi1 * (phi1 * 0.5 + sc.pretwist);
+        let kz = v2 * c + w2 * s;
+        let ky = w2 * c - v2 * s;
+        let (mut kz_e, mut ky_e, mut phi1_e, mut phi2_e) = (kz, ky, phi1, phi2);
+        if damped {
+            // Kelvin-Voigt: the resultants see strain + damping * strain rate.
+            let b = sc.damping;
+            let ud1 = interp(qd, U, n1);
+            let vd2 = interp(qd, V, n2);
+            let wd2 = interp(qd, W, n2);
+            let phid1 = interp(qd, PHI, n1);
+            let phid2 = interp(qd, PHI, n2);
+            eps += (ud1 + v1 * vd1 + w1 * wd1) * b;
+            tau += tw * phid1 * b;
+            kz_e += (vd2 * c + wd2 * s + ky * p) * b;
+            ky_e += (wd2 * c - vd2 * s - kz * p) * b;
+            phi1_e += phid1 * b;
+            phi2_e += phid2 * b;
+        }
+        let nn = eps * sc.ea + tau * sc.ea_ka2 - kz_e * sc.ea_ea;
+        let tq = eps * sc.ea_ka2 + tau * sc.eb1 - kz_e * sc.eb2;
+        let mz = kz_e * sc.ei_lag - eps * sc.ea_ea - tau * sc.eb2;
+        let my = ky_e * sc.ei_flap;
+
+        scatter(out, U, g, fu, nn, None);
+        scatter(out, V, g, fv, fv1 + nn * v1, Some(mz * c - my * s));
+        scatter(out, W, g, fw, fw1 + nn * w1, Some(mz * s + my * c));
+        scatter(
+            out,
+            PHI,
+            g,
+            fphi + mz * ky - my * kz,
+            tq * tw + phi1_e * sc.gj,
+            Some(phi2_e * sc.ec1),
+        );
+    }
+}
+
+/// Energies of one element (J), for outputs and the energy check.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ElementEnergies {
+    /// Kinetic energy of the absolute (inertial) motion.
+    pub kinetic: f64,
+    /// Kinetic energy of the motion relative to the blade frame, `T2`.
+    pub relative_kinetic: f64,
+    /// Kinetic energy of the transport (frame) velocity, `T0`.
+    pub transport_kinetic: f64,
+    /// Strain energy.
+    pub strain: f64,
+    /// Gravity potential (zero when gravity is off).
+    pub gravity: f64,
+}
+
+impl std::ops::AddAssign for ElementEnergies {
+    fn add_assign(&mut self, o: Self) {
+        self.kinetic += o.kinetic;
+        self.relative_kinetic += o.relative_kinetic;
+        self.transport_kinetic += o.transport_kinetic;
+        self.strain += o.strain;
+        self.gravity += o.gravity;
+    }
+}
+
+/// Energies of one element at a state.
+pub fn element_energies(
+    el: &Element,
+    sc: &SectionConstants,
+    drive: &Drive,
+    q: &[f64; 16],
+    qd: &[f64; 16],
+) -> ElementEnergies {
+    let f = &drive.frame;
+    let mut e = ElementEnergies::default();
+    let kin = |a: V3<f64>, b: V3<f64>, c3: V3<f64>| {
+        0.5 * (sc.m * a.dot(a) + 2.0 * sc.me * a.dot(b) + sc.mk2 * b.dot(b) + sc.mk1 * c3.dot(c3))
+    };
+    for g in &el.gauss {
+        let (n, n1, n2) = (&g.n, &g.n1, &g.n2);
+        let theta = drive.pitch[0] + sc.pretwist * g.x;
+        let (k, _) = section_kinematics(
+            g.x,
+            theta,
+            drive.pitch[1],
+            interp(q, U, n),
+            interp(q, V, n),
+            interp(q, W, n),
+            interp(q, V, n1),
+            interp(q, W, n1),
+            interp(q, PHI, n),
+            interp(qd, U, n),
+            interp(qd, V, n),
+            interp(qd, W, n),
+            interp(qd, V, n1),
+            interp(qd, W, n1),
+            interp(qd, PHI, n),
+        );
+        let v0 = V3::new(f.velocity[0], f.velocity[1], f.velocity[2]);
+        let tc = v0.plus(k.rc.crossed_by(&f.omega));
+        let t2 = k.e2.crossed_by(&f.omega);
+        let t3 = k.e3.crossed_by(&f.omega);
+        e.relative_kinetic += g.weight * kin(k.rcd, k.ed2, k.ed3);
+        e.transport_kinetic += g.weight * kin(tc, t2, t3);
+        e.kinetic += g.weight * kin(tc.plus(k.rcd), t2.plus(k.ed2), t3.plus(k.ed3));
+        let gv = V3::new(f.gravity[0], f.gravity[1], f.gravity[2]);
+        e.gravity -= g.weight * (sc.m * gv.dot(k.rc) + sc.me * gv.dot(k.e2));
+
+        let u1 = interp(q, U, n1);
+        let v1 = interp(q, V, n1);
+        let w1 = interp(q, W, n1);
+        let v2 = interp(q, V, n2);
+        let w2 = interp(q, W, n2);
+        let phi1 = interp(q, PHI, n1);
+        let phi2 = interp(q, PHI, n2);
+        let eps = u1 + 0.5 * (v1 * v1 + w1 * w1);
+        let tau = phi1 * (0.5 * phi1 + sc.pretwist);
+        let kz = v2 * k.c + w2 * k.s;
+        let ky = w2 * k.c - v2 * k.s;
+        let u2 = sc.ea * eps * eps
+            + 2.0 * sc.ea_ka2 * eps * tau
+            + sc.eb1 * tau * tau
+            + sc.ei_lag * kz * kz
+            + sc.ei_flap * ky * ky
+            - 2.0 * sc.ea_ea * eps * kz
+            - 2.0 * sc.eb2 * tau * kz
+            + sc.gj * phi1 * phi1
+            + sc.ec1 * phi2 * phi2;
+        e.strain += g.weight * 0.5 * u2;
+    }
+    e
+}
+
+/// Section state at a point of an element, for loads and outputs.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct PointState {
+    pub x: f64,
+    /// Axis position `r_c = (x + u, v, w)`.
+    pub rc: [f64; 3],
+    /// The lever-arm position of the moderate-deflection theory, `(x, v, w)`: the axial strain
+    /// is neglected against 1 in the arms, as in the strain energy of the element.
+    pub arm: [f64; 3],
+    /// Inertial force per unit length on the section, `-int rho a dA` (N/m).
+    pub inertial_force: [f64; 3],
+    /// Inertial moment per unit length about the axis point, `-int rho (r - r_c) x a dA` (N).
+    pub inertial_moment: [f64; 3],
+    /// Elastic flap and lag bending moments (the `EI w''` route, N m, blade axes).
+    pub elastic_flap_moment: f64,
+    pub elastic_lag_moment: f64,
+    /// Elastic tension `N` and torque (N, N m).
+    pub elastic_tension: f64,
+    pub elastic_torque: f64,
+    /// Field values u, v, w, phi.
+    pub fields: [f64; 4],
+}
+
+/// The section state at local coordinate `s` in [0, 1] of element `el`.
+pub fn point_state(
+    el: &Element,
+    sc: &SectionConstants,
+    drive: &Drive,
+    q: &[f64; 16],
+    qd: &[f64; 16],
+    qdd: &[f64; 16],
+    s_local: f64,
+) -> PointState {
+    let (n, n1, n2) = super::hermite::shape(s_local, el.length);
+    let x = el.x_start + s_local * el.length;
+    let f = &drive.frame;
+    let a0 = drive.origin_acceleration();
+    let (u, v, w, phi) = (
+        interp(q, U, &n),
+        interp(q, V, &n),
+        interp(q, W, &n),
+        interp(q, PHI, &n),
+    );
+    let (v1, w1) = (interp(q, V, &n1), interp(q, W, &n1));
+    let (vd1, wd1) = (interp(qd, V, &n1), interp(qd, W, &n1));
+    let (vdd1, wdd1) = (interp(qdd, V, &n1), interp(qdd, W, &n1));
+    let theta = drive.pitch[0] + sc.pretwist * x;
+    let (k, p) = section_kinematics(
+        x,
+        theta,
+        drive.pitch[1],
+        u,
+        v,
+        w,
+        v1,
+        w1,
+        phi,
+        interp(qd, U, &n),
+        interp(qd, V, &n),
+        interp(qd, W, &n),
+        vd1,
+        wd1,
+        interp(qd, PHI, &n),
+    );
+    let (c, s) = (k.c, k.s);
+    let pd = interp(qdd, PHI, &n) + drive.pitch[2];
+    let pp = p * p;
+    let edd2 = V3::new(
+        -(vdd1 * c + wdd1 * s) + p * (vd1 * s - wd1 * c) + pd * k.e3.x + p * k.ed3.x,
+        -(pd * s) - pp * c,
+        pd * c - pp * s,
+    );
+    let edd3 = V3::new(
+        vdd1 * s - wdd1 * c + p * (vd1 * c + wd1 * s) - pd * k.e2.x - p * k.ed2.x,
+        pp * s - pd * c,
+        -(pd * s) - pp * c,
+    );
+    let rcdd = V3::new(interp(qdd, U, &n), interp(qdd, V, &n), interp(qdd, W, &n));
+    let mut ac = relative_acceleration(f, k.rc, k.rcd, rcdd);
+    ac.x += a0[0];
+    ac.y += a0[1];
+    ac.z += a0[2];
+    let a2 = relative_acceleration(f, k.e2, k.ed2, edd2);
+    let a3 = relative_acceleration(f, k.e3, k.ed3, edd3);
+    let force = ac.scale(-sc.m).plus(a2.scale(-sc.me));
+    // -int rho (eta e2 + xi e3) x (ac + eta a2 + xi a3)
+    let moment =
+        k.e2.cross(ac)
+            .scale(-sc.me)
+            .plus(k.e2.cross(a2).scale(-sc.mk2))
+            .plus(k.e3.cross(a3).scale(-sc.mk1));
+
+    let u1 = interp(q, U, &n1);
+    let (v2, w2) = (interp(q, V, &n2), interp(q, W, &n2));
+    let phi1 = interp(q, PHI, &n1);
+    let phi2d = interp(q, PHI, &n2);
+    let eps = u1 + 0.5 * (v1 * v1 + w1 * w1);
+    let tau = phi1 * (0.5 * phi1 + sc.pretwist);
+    let kz = v2 * c + w2 * s;
+    let ky = w2 * c - v2 * s;
+    let nn = eps * sc.ea + tau * sc.ea_ka2 - kz * sc.ea_ea;
+    let tq = eps * sc.ea_ka2 + tau * sc.eb1 - kz * sc.eb2;
+    let mz = kz * sc.ei_lag - eps * sc.ea_ea - tau * sc.eb2;
+    let my = ky * sc.ei_flap;
+    let _ = phi2d;
+    PointState {
+        x,
+        rc: [k.rc.x, k.rc.y, k.rc.z],
+        arm: [x, k.rc.y, k.rc.z],
+        inertial_force: [force.x, force.y, force.z],
+        inertial_moment: [moment.x, moment.y, moment.z],
+        // Section moments (about the chord: flap; about the normal: lag) turned to blade axes.
+        elastic_flap_moment: my * c + mz * s,
+        elastic_lag_moment: mz * c - my * s,
+        elastic_tension: nn,
+        elastic_torque: tq * (phi1 + sc.pretwist) + sc.gj * phi1,
+        fields: [u, v, w, phi],
+    }
+}

@@ -1,0 +1,1811 @@
+//! The blade model: configuration, state, assembly, static equilibrium and time integration
+//! (MODEL.md sections 3 and 6).
+//!
+//! **Time integration**: generalized-alpha (Chung & Hulbert 1993) in the form of Arnold &
+//! Bruls (2007), which is the same scheme for linear systems and for nonlinear ones satisfies
+//! the equation of motion exactly at the end of the step (so the loads recovered from
+//! equilibrium hold at the output time):
+//! `M(q) q''_{n+1} + f(q_{n+1}, q'_{n+1}, t_{n+1}) = 0`,
+//! `(1 - a_m) a_{n+1} + a_m a_n = (1 - a_f) q''_{n+1} + a_f q''_n`,
+//! `q_{n+1} = q_n + h q'_n + h^2 (1/2 - beta) a_n + h^2 beta a_{n+1}`,
+//! `q'_{n+1} = q'_n + h (1 - gamma) a_n + h gamma a_{n+1}`,
+//! with `a_m = (2 rho - 1)/(rho + 1)`, `a_f = rho/(rho + 1)`, `gamma = 1/2 - a_m + a_f`,
+//! `beta = (1 - a_m + a_f)^2 / 4` from the spectral radius `rho_inf` (second order,
+//! unconditionally stable; `rho_inf = 1` is the trapezoidal rule, no numerical dissipation).
+//!
+//! **Newton**: simplified (modified) Newton on the displacement increment with the iteration
+//! matrix `S = K + (gamma'/beta') C + M / beta'` from exact element Jacobians (dual numbers),
+//! factored by the banded LU and kept over iterations and steps while it converges well. It
+//! is refreshed when the rotor speed has moved the centrifugal and gyroscopic terms by more
+//! than `solver.tangent_refresh`, when the step size changes, or when the previous step
+//! converged slowly (and within a step when the contraction is poor). The convergence test is
+//! Hairer & Wanner's (rate-based), on the error of the inertial loads `|M_ii dq''_i|`
+//! (the quantities the equilibrium loads are recovered from) measured against
+//! `newton_tolerance` times the blade's weight `m R g` (times R or R^2 for moment-like rows).
+//! A failing substep is halved (a few times) before a failure is reported. The state remembers
+//! which state the iteration matrix was built from (the *anchor*), so a restored state
+//! continues bit for bit.
+//!
+//! Each communication step `[t0, t0 + H]` is split into `ceil(H / solver.step)` equal substeps.
+
+// Loops over several parallel per-unknown vectors read clearer with an index.
+#![allow(clippy::needless_range_loop)]
+
+use super::BladeError;
+use super::banded::BandMatrix;
+use super::element::{Drive, SectionConstants, element_forces};
+use super::hermite::Element;
+use super::kinematics::{FrameMotion, RigidMotion, RotorSpeed};
+use super::loads::STATION_COUNT;
+use super::scalar::Dual;
+use super::section::SectionProperties;
+use serde::{Deserialize, Serialize};
+
+/// Unknowns per node: `[u, u', v, v', w, w', phi, phi']`.
+pub const DOF_PER_NODE: usize = 8;
+/// Element count used when none is given (from the convergence study in the tests).
+pub const DEFAULT_ELEMENTS: usize = 10;
+/// How many times a failing substep may be halved before the failure is reported.
+const MAX_SPLITS: usize = 5;
+/// Default tip-to-root element length ratio.
+pub const DEFAULT_MESH_GRADING: f64 = 8.0;
+/// Standard gravity, m/s^2: the force scale of the Newton tolerance (`m R g`).
+pub const STANDARD_GRAVITY: f64 = 9.80665;
+
+/// Numerical settings (MODEL.md section 6).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SolverSettings {
+    /// Largest internal step, s (`solver.step`).
+    pub step: f64,
+    /// Spectral radius at infinite frequency, in [0, 1] (`solver.rho_inf`).
+    pub rho_inf: f64,
+    /// Newton tolerance, as a fraction of the blade's weight `m R g`.
+    pub newton_tolerance: f64,
+    /// Newton iterations per step before the iteration matrix is rebuilt (then once more).
+    pub max_iterations: usize,
+    /// Relative change of the rotor-speed terms of the iteration matrix that triggers a rebuild.
+    pub tangent_refresh: f64,
+}
+
+impl Default for SolverSettings {
+    fn default() -> Self {
+        Self {
+            step: 1e-3,
+            rho_inf: 0.9,
+            newton_tolerance: 1e-4,
+            max_iterations: 25,
+            tangent_refresh: 0.1,
+        }
+    }
+}
+
+/// Blade and hub configuration.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct BladeConfig {
+    /// Blade length R from the root to the tip, m (`blade.length`).
+    pub length: f64,
+    pub section: SectionProperties,
+    /// Number of finite elements (`blade.elements`).
+    pub elements: usize,
+    /// Radial distance of the blade root from the shaft, m (hingeless hub).
+    pub root_offset: f64,
+    /// Gravity magnitude along hub -Z, m/s^2; 0 turns gravity off (default).
+    pub gravity: f64,
+    /// Stiffness-proportional (Kelvin-Voigt) structural damping coefficient, s (default 0).
+    pub structural_damping: f64,
+    /// Ratio of the tip element's length to the root element's (geometric grading toward
+    /// the root, where a centrifugally stiffened blade has its bending boundary layer); 1 is a
+    /// uniform mesh.
+    pub mesh_grading: f64,
+    pub solver: SolverSettings,
+}
+
+impl Default for BladeConfig {
+    fn default() -> Self {
+        Self {
+            length: 1.1,
+            section: SectionProperties::seed_blade(),
+            elements: DEFAULT_ELEMENTS,
+            root_offset: 0.0,
+            gravity: 0.0,
+            structural_damping: 0.0,
+            mesh_grading: DEFAULT_MESH_GRADING,
+            solver: SolverSettings::default(),
+        }
+    }
+}
+
+fn invalid(name: &'static str, value: f64, allowed: &str) -> BladeError {
+    BladeError::InvalidParameter {
+        name,
+        value,
+        allowed: allowed.into(),
+    }
+}
+
+impl BladeConfig {
+    /// Checks the configuration; errors name the FMU variable.
+    pub fn validate(&self) -> Result<(), BladeError> {
+        if !(self.length.is_finite() && self.length > 0.0 && self.length <= 100.0) {
+            return Err(invalid("blade.length", self.length, "in (0, 100] m"));
+        }
+        self.section.validate()?;
+        if !(1..=2000).contains(&self.elements) {
+            return Err(invalid(
+                "blade.elements",
+                self.elements as f64,
+                "an integer in [1, 2000]",
+            ));
+        }
+        if (self.section.pretwist * self.length).abs() >= std::f64::consts::PI {
+            return Err(invalid(
+                "blade.pretwist",
+                self.section.pretwist,
+                "|pretwist * length| < pi rad",
+            ));
+        }
+        if !(self.root_offset.is_finite()
+            && self.root_offset >= 0.0
+            && self.root_offset <= 10.0 * self.length)
+        {
+            return Err(invalid(
+                "hub.blade_root_offset",
+                self.root_offset,
+                "in [0, 10 blade.length] m",
+            ));
+        }
+        if !(self.gravity.is_finite() && self.gravity >= 0.0 && self.gravity < 1000.0) {
+            return Err(invalid(
+                "gravity",
+                self.gravity,
+                "in [0, 1000) m/s^2 (0: off)",
+            ));
+        }
+        if !(self.structural_damping.is_finite()
+            && self.structural_damping >= 0.0
+            && self.structural_damping < 1.0)
+        {
+            return Err(invalid(
+                "blade.structural_damping",
+                self.structural_damping,
+                "in [0, 1) s",
+            ));
+        }
+        if !(self.mesh_grading.is_finite()
+            && self.mesh_grading >= 1.0
+            && self.mesh_grading <= 1000.0)
+        {
+            return Err(invalid(
+                "blade.mesh_grading",
+                self.mesh_grading,
+                "in [1, 1000]",
+            ));
+        }
+        let s = &self.solver;
+        if !(s.step.is_finite() && s.step >= 1e-7 && s.step <= 0.1) {
+            return Err(invalid("solver.step", s.step, "in [1e-7, 0.1] s"));
+        }
+        if !(s.rho_inf.is_finite() && (0.0..=1.0).contains(&s.rho_inf)) {
+            return Err(invalid("solver.rho_inf", s.rho_inf, "in [0, 1]"));
+        }
+        if !(s.newton_tolerance.is_finite() && s.newton_tolerance > 0.0 && s.newton_tolerance < 1.0)
+        {
+            return Err(invalid(
+                "solver.newton_tolerance",
+                s.newton_tolerance,
+                "in (0, 1)",
+            ));
+        }
+        if !(1..=200).contains(&s.max_iterations) {
+            return Err(invalid(
+                "solver.max_iterations",
+                s.max_iterations as f64,
+                "in [1, 200]",
+            ));
+        }
+        if !(s.tangent_refresh.is_finite() && s.tangent_refresh > 0.0 && s.tangent_refresh <= 1.0) {
+            return Err(invalid(
+                "solver.tangent_refresh",
+                s.tangent_refresh,
+                "in (0, 1]",
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// External loads in blade-frame directions (fixed, not following the deformation).
+#[derive(Clone, Copy, Debug, PartialEq, Default, Serialize, Deserialize)]
+pub struct ExternalLoads {
+    /// Tip force along blade z (flap, up), N (`tip.force_flap`).
+    pub tip_flap: f64,
+    /// Tip force along blade y (lag, toward the leading edge), N (`tip.force_lag`).
+    pub tip_lag: f64,
+    /// Distributed loads per unit length at the stations x/R = k/10, linearly interpolated:
+    /// flap (N/m, `station[k].load_flap`), lag (N/m), pitch moment about the elastic axis (N m/m).
+    pub station_flap: [f64; STATION_COUNT],
+    pub station_lag: [f64; STATION_COUNT],
+    pub station_pitch: [f64; STATION_COUNT],
+}
+
+/// What drives the blade over a step.
+#[derive(Clone, Copy, Debug, PartialEq, Default, Serialize, Deserialize)]
+pub struct BladeInputs {
+    pub rotor: RotorSpeed,
+    /// Root pitch (rigid pitch link): angle, rate, acceleration (rad, rad/s, rad/s^2).
+    pub pitch: [f64; 3],
+    pub loads: ExternalLoads,
+}
+
+/// What one [`BladeModel::step`] did.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct StepReport {
+    pub substeps: usize,
+    /// Substeps that had to be halved for Newton to converge.
+    pub halvings: usize,
+    pub newton_iterations: usize,
+    pub tangent_refreshes: usize,
+}
+
+/// The state the iteration matrix was built from.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TangentAnchor {
+    pub q: Vec<f64>,
+    pub qd: Vec<f64>,
+    pub qdd: Vec<f64>,
+    pub drive: Drive,
+    pub dt: f64,
+}
+
+/// Everything needed to resume a simulation (Clone; flat `Vec<f64>` with [`to_vec`](Self::to_vec)).
+#[derive(Clone, Debug, PartialEq)]
+pub struct BladeState {
+    pub time: f64,
+    /// Rotor azimuth psi, rad (not wrapped).
+    pub azimuth: f64,
+    pub q: Vec<f64>,
+    pub qd: Vec<f64>,
+    pub qdd: Vec<f64>,
+    /// The generalized-alpha auxiliary acceleration `a`.
+    pub accel_aux: Vec<f64>,
+    /// Newton rate memory (Hairer's eta) and the last contraction factor.
+    pub newton_eta: f64,
+    pub newton_theta: f64,
+    pub anchor: Option<TangentAnchor>,
+}
+
+const FRAME_LEN: usize = 15;
+
+fn frame_to(f: &FrameMotion, out: &mut Vec<f64>) {
+    out.extend_from_slice(&f.omega);
+    out.extend_from_slice(&f.alpha);
+    out.extend_from_slice(&f.velocity);
+    out.extend_from_slice(&f.acceleration);
+    out.extend_from_slice(&f.gravity);
+}
+
+fn frame_from(s: &[f64]) -> FrameMotion {
+    let a = |i: usize| [s[i], s[i + 1], s[i + 2]];
+    FrameMotion {
+        omega: a(0),
+        alpha: a(3),
+        velocity: a(6),
+        acceleration: a(9),
+        gravity: a(12),
+    }
+}
+
+impl BladeState {
+    fn zeros(n: usize) -> Self {
+        Self {
+            time: 0.0,
+            azimuth: 0.0,
+            q: vec![0.0; n],
+            qd: vec![0.0; n],
+            qdd: vec![0.0; n],
+            accel_aux: vec![0.0; n],
+            newton_eta: 1.0,
+            newton_theta: 0.0,
+            anchor: None,
+        }
+    }
+
+    /// Flat layout: `[n, t, psi, eta, theta, has_anchor, q, q', q'', a,
+    /// (dt, frame(15), pitch(3), q, q', q'') if has_anchor]`.
+    pub fn to_vec(&self) -> Vec<f64> {
+        let n = self.q.len();
+        let mut v = Vec::with_capacity(6 + 7 * n + 19);
+        v.extend_from_slice(&[
+            n as f64,
+            self.time,
+            self.azimuth,
+            self.newton_eta,
+            self.newton_theta,
+            if self.anchor.is_some() { 1.0 } else { 0.0 },
+        ]);
+        v.extend_from_slice(&self.q);
+        v.extend_from_slice(&self.qd);
+        v.extend_from_slice(&self.qdd);
+        v.extend_from_slice(&self.accel_aux);
+        if let Some(a) = &self.anchor {
+            v.push(a.dt);
+            frame_to(&a.drive.frame, &mut v);
+            v.extend_from_slice(&a.drive.pitch);
+            v.extend_from_slice(&a.q);
+            v.extend_from_slice(&a.qd);
+            v.extend_from_slice(&a.qdd);
+        }
+        v
+    }
+
+    /// The inverse of [`to_vec`](Self::to_vec); `n` is the model's unknown count.
+    pub fn from_slice(s: &[f64], n: usize) -> Result<Self, BladeError> {
+        if s.len() < 6 || s[0] != n as f64 {
+            return Err(BladeError::BadState(format!("expected {n} unknowns")));
+        }
+        let has_anchor = s[5] == 1.0;
+        let len = 6
+            + 4 * n
+            + if has_anchor {
+                1 + FRAME_LEN + 3 + 3 * n
+            } else {
+                0
+            };
+        if s.len() != len || s.iter().any(|x| !x.is_finite()) {
+            return Err(BladeError::BadState(format!(
+                "expected {len} finite values, got {}",
+                s.len()
+            )));
+        }
+        let part = |k: usize| s[6 + k * n..6 + (k + 1) * n].to_vec();
+        let anchor = if has_anchor {
+            let b = 6 + 4 * n;
+            let a = b + 1 + FRAME_LEN + 3;
+            Some(TangentAnchor {
+                dt: s[b],
+                drive: Drive {
+                    frame: frame_from(&s[b + 1..b + 1 + FRAME_LEN]),
+                    pitch: [s[a - 3], s[a - 2], s[a - 1]],
+                },
+                q: s[a..a + n].to_vec(),
+                qd: s[a + n..a + 2 * n].to_vec(),
+                qdd: s[a + 2 * n..a + 3 * n].to_vec(),
+            })
+        } else {
+            None
+        };
+        Ok(Self {
+            time: s[1],
+            azimuth: s[2],
+            newton_eta: s[3],
+            newton_theta: s[4],
+            q: part(0),
+            qd: part(1),
+            qdd: part(2),
+            accel_aux: part(3),
+            anchor,
+        })
+    }
+}
+
+/// The discretized structure: what does not change during a simulation.
+#[derive(Clone, Debug)]
+pub struct Structure {
+    pub sc: SectionConstants,
+    pub elements: Vec<Element>,
+    pub ndof: usize,
+    pub fixed: Vec<bool>,
+    pub length: f64,
+    pub root_offset: f64,
+    pub gravity: f64,
+}
+
+impl Structure {
+    pub fn new(config: &BladeConfig) -> Self {
+        let ne = config.elements;
+        // Geometric grading: h_k = h_0 r^k with r^(ne - 1) = mesh_grading.
+        let ratio = if ne > 1 {
+            config.mesh_grading.powf(1.0 / (ne - 1) as f64)
+        } else {
+            1.0
+        };
+        let weights: Vec<f64> = (0..ne).map(|k| ratio.powi(k as i32)).collect();
+        let total: f64 = weights.iter().sum();
+        let mut x = 0.0;
+        let mut elements = Vec::with_capacity(ne);
+        for (k, w) in weights.iter().enumerate() {
+            let h = if k + 1 == ne {
+                config.length - x
+            } else {
+                config.length * w / total
+            };
+            elements.push(Element::new(x, h));
+            x += h;
+        }
+        let ndof = DOF_PER_NODE * (ne + 1);
+        let mut fixed = vec![false; ndof];
+        // Cantilever root: u = v = v' = w = w' = phi = 0 (seed, "Cantilever Blade Boundary
+        // Conditions"); u' free; phi' = 0 (warping restraint) only with a warping rigidity.
+        for k in [0, 2, 3, 4, 5, 6] {
+            fixed[k] = true;
+        }
+        if config.section.ec1 > 0.0 {
+            fixed[7] = true;
+        }
+        Self {
+            sc: SectionConstants::new(&config.section, config.structural_damping),
+            elements,
+            ndof,
+            fixed,
+            length: config.length,
+            root_offset: config.root_offset,
+            gravity: config.gravity,
+        }
+    }
+
+    /// The drive of the hingeless hub at azimuth `psi`.
+    pub fn drive(&self, psi: f64, omega: f64, omega_dot: f64, pitch: [f64; 3]) -> Drive {
+        Drive {
+            frame: RigidMotion::hingeless(psi, omega, omega_dot, self.root_offset).frame_motion([
+                0.0,
+                0.0,
+                -self.gravity,
+            ]),
+            pitch,
+        }
+    }
+
+    /// Internal plus inertial forces (no external loads): `out = f(q, q', q'')`.
+    pub fn forces(&self, drive: &Drive, q: &[f64], qd: &[f64], qdd: &[f64], out: &mut [f64]) {
+        out.iter_mut().for_each(|v| *v = 0.0);
+        let mut fe = [0.0; 16];
+        for (e, el) in self.elements.iter().enumerate() {
+            let o = DOF_PER_NODE * e;
+            let qe: &[f64; 16] = q[o..o + 16].try_into().expect("element slice");
+            let qde: &[f64; 16] = qd[o..o + 16].try_into().expect("element slice");
+            let qdde: &[f64; 16] = qdd[o..o + 16].try_into().expect("element slice");
+            element_forces(el, &self.sc, drive, qe, qde, qdde, &mut fe);
+            for (r, f) in out[o..o + 16].iter_mut().zip(fe.iter()) {
+                *r += f;
+            }
+        }
+    }
+
+    /// Feeds `coef[0] df/dq + coef[1] df/dq' + coef[2] df/dq''` entry by entry to `sink`
+    /// (fixed degrees of freedom not treated).
+    pub fn jacobian(
+        &self,
+        drive: &Drive,
+        q: &[f64],
+        qd: &[f64],
+        qdd: &[f64],
+        coef: [f64; 3],
+        mut sink: impl FnMut(usize, usize, f64),
+    ) {
+        let mut out = [Dual::<16>::seeded(0.0, 0, 0.0); 16];
+        for (e, el) in self.elements.iter().enumerate() {
+            let o = DOF_PER_NODE * e;
+            let qe: [Dual<16>; 16] = std::array::from_fn(|j| Dual::seeded(q[o + j], j, coef[0]));
+            let qde: [Dual<16>; 16] = std::array::from_fn(|j| Dual::seeded(qd[o + j], j, coef[1]));
+            let qdde: [Dual<16>; 16] =
+                std::array::from_fn(|j| Dual::seeded(qdd[o + j], j, coef[2]));
+            element_forces(el, &self.sc, drive, &qe, &qde, &qdde, &mut out);
+            for (i, r) in out.iter().enumerate() {
+                for (j, d) in r.d.iter().enumerate() {
+                    if *d != 0.0 {
+                        sink(o + i, o + j, *d);
+                    }
+                }
+            }
+        }
+    }
+
+    /// Generalized external forces of the loads.
+    pub fn external_forces(&self, loads: &ExternalLoads, out: &mut [f64]) {
+        out.iter_mut().for_each(|v| *v = 0.0);
+        let tip = DOF_PER_NODE * self.elements.len();
+        out[tip + 2] += loads.tip_lag;
+        out[tip + 4] += loads.tip_flap;
+        let interp = |table: &[f64; STATION_COUNT], x: f64| {
+            let r = (x / self.length * (STATION_COUNT - 1) as f64)
+                .clamp(0.0, (STATION_COUNT - 1) as f64);
+            let k = (r.floor() as usize).min(STATION_COUNT - 2);
+            let t = r - k as f64;
+            table[k] * (1.0 - t) + table[k + 1] * t
+        };
+        let any = |t: &[f64; STATION_COUNT]| t.iter().any(|v| *v != 0.0);
+        if !(any(&loads.station_flap) || any(&loads.station_lag) || any(&loads.station_pitch)) {
+            return;
+        }
+        for (e, el) in self.elements.iter().enumerate() {
+            let o = DOF_PER_NODE * e;
+            for g in &el.gauss {
+                let loads_at = [
+                    (2, interp(&loads.station_lag, g.x)),
+                    (4, interp(&loads.station_flap, g.x)),
+                    (6, interp(&loads.station_pitch, g.x)),
+                ];
+                for (field, p) in loads_at {
+                    let idx = [field, field + 1, field + 8, field + 9];
+                    for k in 0..4 {
+                        out[o + idx[k]] += g.weight * p * g.n[k];
+                    }
+                }
+            }
+        }
+    }
+
+    /// Newton tolerance per row: `tol m R g`, times R for moment-like rows, R^2 for phi'.
+    pub fn tolerances(&self, tol: f64) -> Vec<f64> {
+        let f = tol * self.sc.m * self.length * STANDARD_GRAVITY;
+        self.row_units().iter().map(|u| f * u).collect()
+    }
+
+    /// Length unit of each row's generalized force relative to a force (1, R or R^2).
+    pub fn row_units(&self) -> Vec<f64> {
+        let r = self.length;
+        (0..self.ndof)
+            .map(|i| match i % DOF_PER_NODE {
+                0 | 2 | 4 => 1.0,
+                7 => r * r,
+                _ => r,
+            })
+            .collect()
+    }
+
+    /// A force below which rows cannot be resolved in double precision: rounding of the largest
+    /// forces in play (centrifugal, Euler, gravity, external), N.
+    pub fn rounding_floor(&self, drive: &Drive, f_ext_max: f64) -> f64 {
+        let f = &drive.frame;
+        let norm = |v: &[f64; 3]| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+        let w = norm(&f.omega);
+        let r = self.length + self.root_offset;
+        let accel = w * w * r + norm(&f.alpha) * r + norm(&f.acceleration) + norm(&f.gravity);
+        1e3 * f64::EPSILON * (self.sc.m * self.length * accel + f_ext_max)
+    }
+
+    /// Solves the static equilibrium `f(q, 0, 0) = f_ext` by damped Newton from `q`.
+    pub fn solve_static(
+        &self,
+        drive: &Drive,
+        f_ext: &[f64],
+        q: &mut [f64],
+        tol: f64,
+    ) -> Result<(), BladeError> {
+        let n = self.ndof;
+        let zero = vec![0.0; n];
+        let mut tols = self.tolerances(tol);
+        let mut r = vec![0.0; n];
+        let mut band = BandMatrix::new(n, 15, 15);
+        // Floor the tolerance at the rounding level of the largest force in play.
+        self.forces(drive, q, &zero, &zero, &mut r);
+        let fmag = r
+            .iter()
+            .chain(f_ext.iter())
+            .fold(0.0f64, |a, b| a.max(b.abs()));
+        let floor = 1e3 * f64::EPSILON * fmag;
+        let r_len = self.length;
+        for (i, t) in tols.iter_mut().enumerate() {
+            let unit = match i % DOF_PER_NODE {
+                0 | 2 | 4 => 1.0,
+                7 => r_len * r_len,
+                _ => r_len,
+            };
+            *t = t.max(floor * unit);
+        }
+        let omega = drive.frame.omega[2];
+        let norm = |r: &[f64]| -> f64 {
+            r.iter()
+                .zip(tols.iter())
+                .zip(self.fixed.iter())
+                .filter(|(_, f)| !**f)
+                .map(|((r, t), _)| (r / t).abs())
+                .fold(0.0, f64::max)
+        };
+        let eval = |q: &[f64], r: &mut Vec<f64>| {
+            self.forces(drive, q, &zero, &zero, r);
+            for i in 0..n {
+                r[i] -= f_ext[i];
+                if self.fixed[i] {
+                    r[i] = 0.0;
+                }
+            }
+        };
+        eval(q, &mut r);
+        let mut res = norm(&r);
+        let mut trial = vec![0.0; n];
+        let mut rt = vec![0.0; n];
+        // Unknowns in comparable units: displacements / R, slopes and angles, phi' R.
+        let units: Vec<f64> = self.row_units().iter().map(|u| u / r_len).collect();
+        for _ in 0..100 {
+            if res <= 1.0 {
+                return Ok(());
+            }
+            band.clear();
+            self.jacobian(drive, q, &zero, &zero, [1.0, 0.0, 0.0], |i, j, v| {
+                band.add(i, j, v)
+            });
+            for i in 0..n {
+                if self.fixed[i] {
+                    band.fix(i);
+                }
+            }
+            band.factor().map_err(|_| BladeError::Singular {
+                time: 0.0,
+                what: "static stiffness matrix",
+            })?;
+            let mut dq: Vec<f64> = r.iter().map(|v| -v).collect();
+            band.solve(&mut dq);
+            // Damped Newton with Deuflhard's natural monotonicity test: a step is accepted when
+            // the next (simplified) Newton correction is smaller than this one. The residual
+            // itself is a poor merit function here: the axial rows weigh EA (v'^2 + w'^2)/2.
+            let dnorm = |d: &[f64]| -> f64 {
+                d.iter()
+                    .zip(units.iter())
+                    .fold(0.0f64, |a, (x, u)| a.max((x * u).abs()))
+            };
+            let d0 = dnorm(&dq);
+            let mut lambda = 1.0;
+            loop {
+                for i in 0..n {
+                    trial[i] = q[i] + lambda * dq[i];
+                }
+                eval(&trial, &mut rt);
+                let mut bar: Vec<f64> = rt.iter().map(|v| -v).collect();
+                band.solve(&mut bar);
+                let d1 = dnorm(&bar);
+                if (d1.is_finite() && d1 < (1.0 - 0.25 * lambda) * d0) || lambda < 1e-4 {
+                    q.copy_from_slice(&trial);
+                    std::mem::swap(&mut r, &mut rt);
+                    res = norm(&r);
+                    break;
+                }
+                lambda *= 0.5;
+            }
+            if !res.is_finite() {
+                break;
+            }
+        }
+        Err(BladeError::NoEquilibrium {
+            omega,
+            residual: res,
+        })
+    }
+}
+
+/// Generalized-alpha parameters.
+#[derive(Clone, Copy, Debug)]
+struct GenAlpha {
+    am: f64,
+    af: f64,
+    beta: f64,
+    gamma: f64,
+}
+
+impl GenAlpha {
+    fn new(rho: f64) -> Self {
+        let am = (2.0 * rho - 1.0) / (rho + 1.0);
+        let af = rho / (rho + 1.0);
+        Self {
+            am,
+            af,
+            gamma: 0.5 - am + af,
+            beta: 0.25 * (1.0 - am + af).powi(2),
+        }
+    }
+    /// `(beta', gamma')`: d q / d q'' and d q' / d q'' at fixed history.
+    fn derivatives(&self, dt: f64) -> (f64, f64) {
+        let c = (1.0 - self.af) / (1.0 - self.am);
+        (dt * dt * self.beta * c, dt * self.gamma * c)
+    }
+}
+
+/// Work vectors of a step (allocated once).
+#[derive(Clone, Debug)]
+struct Work {
+    q: Vec<f64>,
+    qd: Vec<f64>,
+    qdd: Vec<f64>,
+    r: Vec<f64>,
+}
+
+/// The blade: structure, state and solver.
+#[derive(Clone, Debug)]
+pub struct BladeModel {
+    pub(crate) config: BladeConfig,
+    pub(crate) structure: Structure,
+    pub(crate) state: BladeState,
+    pub(crate) inputs: BladeInputs,
+    pub(crate) f_ext: Vec<f64>,
+    coeffs: GenAlpha,
+    iteration: BandMatrix,
+    iteration_anchor: Option<TangentAnchor>,
+    /// 1 / (length unit of the row): the error norm in force units.
+    inv_units: Vec<f64>,
+    work: Work,
+    backup: BladeState,
+    /// Factored mass matrix of the undeformed blade (acceleration jumps at input changes).
+    mass0: BandMatrix,
+    /// Its diagonal, for the Newton error measure.
+    mass_diag: Vec<f64>,
+    refreshes: usize,
+    halvings: usize,
+}
+
+impl BladeModel {
+    /// Builds the model at rest (undeformed, t = 0); see [`initialize`](Self::initialize).
+    pub fn new(config: BladeConfig) -> Result<Self, BladeError> {
+        config.validate()?;
+        let structure = Structure::new(&config);
+        let n = structure.ndof;
+        let inv_units = structure.row_units().iter().map(|u| 1.0 / u).collect();
+        let state = BladeState::zeros(n);
+        let mut mass0 = BandMatrix::new(n, 15, 15);
+        let zero = vec![0.0; n];
+        structure.jacobian(
+            &Drive::default(),
+            &zero,
+            &zero,
+            &zero,
+            [0.0, 0.0, 1.0],
+            |i, j, v| mass0.add(i, j, v),
+        );
+        let mut mass_diag = vec![0.0; n];
+        for i in 0..n {
+            if structure.fixed[i] {
+                mass0.fix(i);
+            }
+            mass_diag[i] = mass0.get(i, i).abs();
+        }
+        mass0.factor().map_err(|_| BladeError::Singular {
+            time: 0.0,
+            what: "mass matrix",
+        })?;
+        Ok(Self {
+            mass0,
+            mass_diag,
+            coeffs: GenAlpha::new(config.solver.rho_inf),
+            iteration: BandMatrix::new(n, 15, 15),
+            iteration_anchor: None,
+            inv_units,
+            work: Work {
+                q: vec![0.0; n],
+                qd: vec![0.0; n],
+                qdd: vec![0.0; n],
+                r: vec![0.0; n],
+            },
+            backup: state.clone(),
+            state,
+            config,
+            structure,
+            inputs: BladeInputs::default(),
+            f_ext: vec![0.0; n],
+            refreshes: 0,
+            halvings: 0,
+        })
+    }
+
+    pub fn config(&self) -> &BladeConfig {
+        &self.config
+    }
+
+    pub fn state(&self) -> &BladeState {
+        &self.state
+    }
+
+    /// Number of unknowns (including the fixed root ones).
+    pub fn dof_count(&self) -> usize {
+        self.structure.ndof
+    }
+
+    /// Replaces the state (e.g. a restored FMU state).
+    pub fn set_state(&mut self, state: BladeState) -> Result<(), BladeError> {
+        let n = self.structure.ndof;
+        let ok = state.q.len() == n
+            && state.qd.len() == n
+            && state.qdd.len() == n
+            && state.accel_aux.len() == n
+            && state
+                .anchor
+                .as_ref()
+                .is_none_or(|a| a.q.len() == n && a.qd.len() == n && a.qdd.len() == n);
+        if !ok {
+            return Err(BladeError::BadState(format!("expected {n} unknowns")));
+        }
+        self.state = state;
+        Ok(())
+    }
+
+    /// The inputs of the last step (used by the outputs).
+    pub fn inputs(&self) -> &BladeInputs {
+        &self.inputs
+    }
+
+    /// Replaces the inputs of the last step (with [`set_state`](Self::set_state), to resume a
+    /// saved simulation exactly: the outputs use these inputs).
+    pub fn set_inputs(&mut self, inputs: BladeInputs) {
+        self.inputs = inputs;
+    }
+
+    fn hub_at(&self, inputs: &BladeInputs, t: f64, t_start: f64) -> (f64, f64) {
+        inputs.rotor.speed(t, t_start)
+    }
+
+    fn azimuth_at(&self, inputs: &BladeInputs, t: f64) -> f64 {
+        match inputs.rotor {
+            RotorSpeed::Schedule(s) => s.at(t).0,
+            RotorSpeed::Input { .. } => self.state.azimuth,
+        }
+    }
+
+    /// The drive (frame motion and pitch) at the state's time with the given inputs.
+    pub fn drive_now(&self, inputs: &BladeInputs) -> Drive {
+        let (w, wd) = self.hub_at(inputs, self.state.time, self.state.time);
+        self.structure
+            .drive(self.state.azimuth, w, wd, inputs.pitch)
+    }
+
+    /// Starts at time `t0` from the undeformed blade at rest relative to the hub, with the
+    /// consistent initial acceleration.
+    pub fn initialize(&mut self, t0: f64, inputs: &BladeInputs) -> Result<(), BladeError> {
+        let n = self.structure.ndof;
+        self.state = BladeState::zeros(n);
+        self.state.time = t0;
+        self.state.azimuth = self.azimuth_at(inputs, t0);
+        self.consistent_start(inputs)
+    }
+
+    /// Starts at time `t0` from the static (centrifugal) equilibrium at the rotor speed of
+    /// `inputs` at `t0`, with the consistent initial acceleration.
+    pub fn initialize_steady(&mut self, t0: f64, inputs: &BladeInputs) -> Result<(), BladeError> {
+        let n = self.structure.ndof;
+        self.state = BladeState::zeros(n);
+        self.state.time = t0;
+        self.state.azimuth = self.azimuth_at(inputs, t0);
+        let (w, _) = self.hub_at(inputs, t0, t0);
+        let drive = self
+            .structure
+            .drive(self.state.azimuth, w, 0.0, inputs.pitch);
+        self.structure
+            .external_forces(&inputs.loads, &mut self.f_ext);
+        let mut q = vec![0.0; n];
+        self.structure.solve_static(
+            &drive,
+            &self.f_ext,
+            &mut q,
+            self.config.solver.newton_tolerance * 1e-3,
+        )?;
+        self.state.q = q;
+        self.consistent_start(inputs)
+    }
+
+    fn consistent_start(&mut self, inputs: &BladeInputs) -> Result<(), BladeError> {
+        let n = self.structure.ndof;
+        self.inputs = *inputs;
+        self.structure
+            .external_forces(&inputs.loads, &mut self.f_ext);
+        let drive = self.drive_now(inputs);
+        let zero = vec![0.0; n];
+        let mut r = vec![0.0; n];
+        self.structure
+            .forces(&drive, &self.state.q, &self.state.qd, &zero, &mut r);
+        let mut m = BandMatrix::new(n, 15, 15);
+        self.structure.jacobian(
+            &drive,
+            &self.state.q,
+            &self.state.qd,
+            &zero,
+            [0.0, 0.0, 1.0],
+            |i, j, v| m.add(i, j, v),
+        );
+        for i in 0..n {
+            r[i] = self.f_ext[i] - r[i];
+            if self.structure.fixed[i] {
+                m.fix(i);
+                r[i] = 0.0;
+            }
+        }
+        m.factor().map_err(|_| BladeError::Singular {
+            time: self.state.time,
+            what: "mass matrix",
+        })?;
+        m.solve(&mut r);
+        if r.iter().any(|v| !v.is_finite()) {
+            return Err(BladeError::NonFinite {
+                time: self.state.time,
+            });
+        }
+        self.state.qdd.copy_from_slice(&r);
+        self.state.accel_aux.copy_from_slice(&r);
+        self.state.anchor = None;
+        self.state.newton_eta = 1.0;
+        self.state.newton_theta = 0.0;
+        Ok(())
+    }
+
+    /// Advances from `t0` (the state's time) to `t0 + h` in equal substeps of at most
+    /// `solver.step`, with the inputs held. On error the state is left at `t0`.
+    pub fn step(
+        &mut self,
+        t0: f64,
+        h: f64,
+        inputs: &BladeInputs,
+    ) -> Result<StepReport, BladeError> {
+        let tol_t = 1e-9 * (1.0 + t0.abs()).max(self.config.solver.step);
+        if (t0 - self.state.time).abs() > tol_t.max(1e-9) {
+            return Err(BladeError::TimeMismatch {
+                expected: self.state.time,
+                got: t0,
+            });
+        }
+        if !(h.is_finite() && h > 0.0) {
+            return Err(invalid("communication step", h, "finite and > 0"));
+        }
+        self.apply_inputs(inputs)?;
+        let n_sub = ((h / self.config.solver.step) - 1e-9).ceil().max(1.0) as usize;
+        let dt = h / n_sub as f64;
+        self.backup.clone_from(&self.state);
+        let mut report = StepReport {
+            substeps: n_sub,
+            ..Default::default()
+        };
+        let start_refreshes = self.refreshes;
+        let start_halvings = self.halvings;
+        for i in 0..n_sub {
+            let t1 = if i + 1 == n_sub {
+                t0 + h
+            } else {
+                t0 + (i + 1) as f64 * dt
+            };
+            match self.advance(t1, dt, t0, 0) {
+                Ok(k) => report.newton_iterations += k,
+                Err(e) => {
+                    std::mem::swap(&mut self.state, &mut self.backup);
+                    return Err(e);
+                }
+            }
+        }
+        report.tangent_refreshes = self.refreshes - start_refreshes;
+        report.halvings = self.halvings - start_halvings;
+        Ok(report)
+    }
+
+    /// Takes new inputs at a communication point. When they change the loads or the hub
+    /// motion at the current time, the acceleration jumps: `q''` (and the generalized-alpha
+    /// variable `a` with it) is shifted by `M0^-1` times the new imbalance, so that a load step
+    /// costs no order of accuracy (`M0`: the constant mass matrix of the undeformed blade).
+    fn apply_inputs(&mut self, inputs: &BladeInputs) -> Result<(), BladeError> {
+        let old_drive = self.drive_now(&self.inputs);
+        let new_drive = self.drive_now(inputs);
+        let changed = inputs.loads != self.inputs.loads || old_drive != new_drive;
+        self.inputs = *inputs;
+        if !changed {
+            return Ok(());
+        }
+        // The convergence rate is not known across a jump.
+        self.state.newton_eta = 1.0;
+        self.structure
+            .external_forces(&inputs.loads, &mut self.f_ext);
+        let n = self.structure.ndof;
+        let w = &mut self.work;
+        let s = &mut self.state;
+        // f is linear in q'': a fixed-point iteration on M0 converges at the (small) rate
+        // |I - M0^-1 M(q)|.
+        for _ in 0..6 {
+            self.structure
+                .forces(&new_drive, &s.q, &s.qd, &s.qdd, &mut w.r);
+            for i in 0..n {
+                w.r[i] = if self.structure.fixed[i] {
+                    0.0
+                } else {
+                    self.f_ext[i] - w.r[i]
+                };
+            }
+            self.mass0.solve(&mut w.r);
+            if w.r.iter().any(|v| !v.is_finite()) {
+                return Err(BladeError::NonFinite { time: s.time });
+            }
+            let mut big: f64 = 0.0;
+            let mut change: f64 = 0.0;
+            for i in 0..n {
+                s.qdd[i] += w.r[i];
+                s.accel_aux[i] += w.r[i];
+                big = big.max(s.qdd[i].abs());
+                change = change.max(w.r[i].abs());
+            }
+            if change <= 1e-12 * big {
+                break;
+            }
+        }
+        Ok(())
+    }
+
+    fn build_iteration(&mut self, anchor: &TangentAnchor) -> Result<(), BladeError> {
+        let (bp, gp) = self.coeffs.derivatives(anchor.dt);
+        let band = &mut self.iteration;
+        band.clear();
+        self.structure.jacobian(
+            &anchor.drive,
+            &anchor.q,
+            &anchor.qd,
+            &anchor.qdd,
+            [1.0, gp / bp, 1.0 / bp],
+            |i, j, v| band.add(i, j, v),
+        );
+        for i in 0..self.structure.ndof {
+            if self.structure.fixed[i] {
+                band.fix(i);
+            }
+        }
+        band.factor().map_err(|_| BladeError::Singular {
+            time: self.state.time,
+            what: "iteration matrix",
+        })?;
+        self.iteration_anchor = Some(anchor.clone());
+        self.refreshes += 1;
+        Ok(())
+    }
+
+    /// The change of the iteration matrix's rotor-speed terms relative to its mass term
+    /// (gyroscopic ~ h dOmega, centrifugal tension ~ (h N)^2 d(Omega^2) / 8).
+    fn speed_drift(&self, from: &Drive, to: &Drive, dt: f64) -> f64 {
+        let w0 = from.frame.omega;
+        let w1 = to.frame.omega;
+        let dw =
+            ((w1[0] - w0[0]).powi(2) + (w1[1] - w0[1]).powi(2) + (w1[2] - w0[2]).powi(2)).sqrt();
+        let n0: f64 = w0.iter().map(|v| v * v).sum();
+        let n1: f64 = w1.iter().map(|v| v * v).sum();
+        let ne = self.structure.elements.len() as f64;
+        dt * dw + (dt * ne).powi(2) * (n1 - n0).abs() / 8.0
+    }
+
+    /// One substep to `t1`; if Newton fails even with a fresh matrix, the substep is split in
+    /// two halves (recursively, a few times) before the failure is reported.
+    fn advance(
+        &mut self,
+        t1: f64,
+        dt: f64,
+        t_start: f64,
+        depth: usize,
+    ) -> Result<usize, BladeError> {
+        match self.substep(t1, dt, t_start) {
+            Ok(k) => Ok(k),
+            Err(e @ (BladeError::NewtonFailure { .. } | BladeError::NonFinite { .. }))
+                if depth < MAX_SPLITS =>
+            {
+                let _ = e;
+                self.halvings += 1;
+                let t_mid = self.state.time + 0.5 * dt;
+                let k1 = self.advance(t_mid, 0.5 * dt, t_start, depth + 1)?;
+                let k2 = self.advance(t1, 0.5 * dt, t_start, depth + 1)?;
+                Ok(k1 + k2)
+            }
+            Err(e) => Err(e),
+        }
+    }
+
+    fn substep(&mut self, t1: f64, dt: f64, t_start: f64) -> Result<usize, BladeError> {
+        let inputs = self.inputs;
+        let n = self.structure.ndof;
+        let (w1, wd1) = self.hub_at(&inputs, t1, t_start);
+        let psi1 = match inputs.rotor {
+            RotorSpeed::Schedule(s) => s.at(t1).0,
+            RotorSpeed::Input { .. } => {
+                let (w0, _) = self.hub_at(&inputs, self.state.time, t_start);
+                self.state.azimuth + 0.5 * dt * (w0 + w1)
+            }
+        };
+        let drive = self.structure.drive(psi1, w1, wd1, inputs.pitch);
+        let GenAlpha {
+            am,
+            af,
+            beta,
+            gamma,
+        } = self.coeffs;
+
+        let mut refreshed_here = false;
+        let needs_refresh = match &self.state.anchor {
+            None => true,
+            Some(a) => {
+                a.dt != dt
+                    || self.state.newton_theta > 0.3
+                    || self.speed_drift(&a.drive, &drive, dt) > self.config.solver.tangent_refresh
+            }
+        };
+        for attempt in 0..2 {
+            // Predictor: q''_{n+1} = q''_n.
+            {
+                let s = &self.state;
+                let w = &mut self.work;
+                for i in 0..n {
+                    let a1 = (s.qdd[i] - am * s.accel_aux[i]) / (1.0 - am);
+                    w.qdd[i] = s.qdd[i];
+                    w.q[i] = s.q[i]
+                        + dt * s.qd[i]
+                        + dt * dt * ((0.5 - beta) * s.accel_aux[i] + beta * a1);
+                    w.qd[i] = s.qd[i] + dt * ((1.0 - gamma) * s.accel_aux[i] + gamma * a1);
+                }
+            }
+            if (needs_refresh && attempt == 0) || attempt == 1 {
+                let anchor = TangentAnchor {
+                    q: self.work.q.clone(),
+                    qd: self.work.qd.clone(),
+                    qdd: self.work.qdd.clone(),
+                    drive,
+                    dt,
+                };
+                self.build_iteration(&anchor)?;
+                self.state.anchor = Some(anchor);
+                refreshed_here = true;
+                self.state.newton_eta = 1.0;
+            } else if self.iteration_anchor != self.state.anchor {
+                // A restored state: rebuild exactly the matrix its run was using.
+                let anchor = self.state.anchor.clone().expect("anchor present");
+                self.build_iteration(&anchor)?;
+            }
+            match self.newton(&drive, dt, t1) {
+                Ok(k) => {
+                    let s = &mut self.state;
+                    let w = &self.work;
+                    for i in 0..n {
+                        let a1 = (af * s.qdd[i] + (1.0 - af) * w.qdd[i] - am * s.accel_aux[i])
+                            / (1.0 - am);
+                        s.accel_aux[i] = a1;
+                    }
+                    s.q.copy_from_slice(&w.q);
+                    s.qd.copy_from_slice(&w.qd);
+                    s.qdd.copy_from_slice(&w.qdd);
+                    s.time = t1;
+                    s.azimuth = psi1;
+                    return Ok(k);
+                }
+                Err(e) => {
+                    if attempt == 1 || refreshed_here {
+                        return Err(e);
+                    }
+                }
+            }
+        }
+        unreachable!("the second attempt returns")
+    }
+
+    /// Newton iterations on the work vectors (already holding the predictor).
+    fn newton(&mut self, drive: &Drive, dt: f64, t1: f64) -> Result<usize, BladeError> {
+        let (bp, gp) = self.coeffs.derivatives(dt);
+        let n = self.structure.ndof;
+        let max_it = self.config.solver.max_iterations;
+        let mut rebuilds_left = max_it / 2;
+        // Hairer & Wanner's rate memory, with a slow growth (instead of their power 0.8) so
+        // that a step accepted after one iteration re-measures the rate every few steps.
+        let mut eta = (self.state.newton_eta * 1.25).clamp(1e-6, 1.0);
+        let f_ext_max = self.f_ext.iter().fold(0.0f64, |a, b| a.max(b.abs()));
+        let tol_force = (self.config.solver.newton_tolerance
+            * self.structure.sc.m
+            * self.structure.length
+            * STANDARD_GRAVITY)
+            .max(self.structure.rounding_floor(drive, f_ext_max));
+        let inv_tol = 1.0 / tol_force;
+        let mut prev: Option<f64> = None;
+        for k in 1..=max_it {
+            let w = &mut self.work;
+            self.structure.forces(drive, &w.q, &w.qd, &w.qdd, &mut w.r);
+            for i in 0..n {
+                let r = if self.structure.fixed[i] {
+                    0.0
+                } else {
+                    self.f_ext[i] - w.r[i]
+                };
+                w.r[i] = r;
+            }
+            if w.r.iter().any(|v| !v.is_finite()) {
+                return Err(BladeError::NonFinite { time: t1 });
+            }
+            self.iteration.solve(&mut w.r);
+            let mut err: f64 = 0.0;
+            for i in 0..n {
+                let dq = w.r[i];
+                w.q[i] += dq;
+                w.qd[i] += dq * (gp / bp);
+                w.qdd[i] += dq / bp;
+                err = err.max((dq * self.mass_diag[i] * self.inv_units[i]).abs());
+            }
+            // The error is that of the inertial loads: |dq''_i| M_ii, against the tolerance.
+            err *= inv_tol / bp;
+            if !err.is_finite() {
+                return Err(BladeError::NonFinite { time: t1 });
+            }
+            if let Some(pe) = prev {
+                let theta = if pe > 0.0 { err / pe } else { 0.0 };
+                self.state.newton_theta = theta;
+                if theta > 0.5 && rebuilds_left > 0 {
+                    // Converging slowly: rebuild the matrix at the current iterate (full
+                    // Newton step from here on), deterministic in the state.
+                    rebuilds_left -= 1;
+                    let anchor = TangentAnchor {
+                        q: self.work.q.clone(),
+                        qd: self.work.qd.clone(),
+                        qdd: self.work.qdd.clone(),
+                        drive: *drive,
+                        dt,
+                    };
+                    self.build_iteration(&anchor)?;
+                    self.state.anchor = Some(anchor);
+                    prev = None;
+                    eta = 1.0;
+                    continue;
+                }
+                if theta >= 1.0 {
+                    return Err(BladeError::NewtonFailure {
+                        time: t1,
+                        iterations: k,
+                        error: err,
+                    });
+                }
+                eta = theta / (1.0 - theta);
+            }
+            if eta * err <= 1.0 || err <= 1e-3 {
+                self.state.newton_eta = eta;
+                if prev.is_none() {
+                    self.state.newton_theta = 0.0;
+                }
+                return Ok(k);
+            }
+            prev = Some(err);
+        }
+        Err(BladeError::NewtonFailure {
+            time: t1,
+            iterations: max_it,
+            error: prev.unwrap_or(f64::NAN),
+        })
+    }
+}
+
+#[cfg(test)]
+#[allow(clippy::field_reassign_with_default)] // configs read best as default + changes
+mod tests {
+    use super::*;
+    use crate::blade::testing::uniform_config;
+
+    fn held(omega: f64) -> BladeInputs {
+        BladeInputs {
+            rotor: RotorSpeed::Input {
+                omega,
+                omega_dot: 0.0,
+            },
+            ..BladeInputs::default()
+        }
+    }
+
+    /// The dual-number Jacobians equal central differences of the residual (all terms on:
+    /// rotation with angular acceleration, offsets, pretwist, pitch motion, gravity, damping).
+    #[test]
+    fn jacobians_match_finite_differences() {
+        let mut cfg = BladeConfig::default();
+        cfg.elements = 2;
+        cfg.section.cg_offset = 0.01;
+        cfg.section.tension_axis_offset = 0.005;
+        cfg.section.pretwist = -0.1;
+        cfg.section.ec1 = 0.5;
+        cfg.root_offset = 0.1;
+        cfg.gravity = 9.81;
+        cfg.structural_damping = 1e-3;
+        let st = Structure::new(&cfg);
+        let n = st.ndof;
+        let drive = st.drive(0.3, 50.0, 20.0, [0.1, 0.5, 2.0]);
+        let val = |i: usize, k: f64| 0.01 * ((i as f64 * 1.7 + k).sin());
+        let q: Vec<f64> = (0..n).map(|i| val(i, 0.0)).collect();
+        let qd: Vec<f64> = (0..n).map(|i| val(i, 1.0) * 10.0).collect();
+        let qdd: Vec<f64> = (0..n).map(|i| val(i, 2.0) * 100.0).collect();
+        let mut f0 = vec![0.0; n];
+        st.forces(&drive, &q, &qd, &qdd, &mut f0);
+        let fmag = f0.iter().fold(0.0f64, |a, b| a.max(b.abs()));
+        for (which, coef) in [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+            .into_iter()
+            .enumerate()
+        {
+            let mut jac = vec![0.0; n * n];
+            st.jacobian(&drive, &q, &qd, &qdd, coef, |i, j, v| jac[i * n + j] += v);
+            for j in 0..n {
+                let h = 1e-6;
+                let mut args = [q.clone(), qd.clone(), qdd.clone()];
+                args[which][j] += h;
+                let mut fp = vec![0.0; n];
+                st.forces(&drive, &args[0], &args[1], &args[2], &mut fp);
+                args[which][j] -= 2.0 * h;
+                let mut fm = vec![0.0; n];
+                st.forces(&drive, &args[0], &args[1], &args[2], &mut fm);
+                for i in 0..n {
+                    let fd = (fp[i] - fm[i]) / (2.0 * h);
+                    // Truncation (relative 1e-6) plus the rounding of a central difference.
+                    let scale = 1e-6 * jac[i * n + j].abs() + 100.0 * f64::EPSILON * fmag / h;
+                    assert!(
+                        (fd - jac[i * n + j]).abs() < scale,
+                        "d{which} ({i},{j}): fd {fd} vs {}",
+                        jac[i * n + j]
+                    );
+                }
+            }
+        }
+    }
+
+    /// MODEL.md check 5: tip load P on the non-rotating cantilever, w_tip = P R^3 / (3 EI)
+    /// (cubic Hermite elements are nodally exact for it: tolerance 1e-6 relative, the rest is
+    /// the moderate-deflection nonlinearity at w/R = 3e-5); root moment P R and shear P from
+    /// equilibrium.
+    #[test]
+    fn check5_tip_load_statics() {
+        let mut model = BladeModel::new(uniform_config(4, 5.0)).unwrap();
+        let mut inputs = held(0.0);
+        inputs.loads.tip_flap = 1e-4;
+        inputs.loads.tip_lag = 2e-4;
+        model.initialize_steady(0.0, &inputs).unwrap();
+        let out = model.outputs();
+        assert!(
+            (out.tip.flap - 1e-4 / 3.0).abs() < 1e-6 * 1e-4 / 3.0,
+            "{}",
+            out.tip.flap
+        );
+        assert!(
+            (out.tip.lag - 2e-4 / 15.0).abs() < 1e-6 * 2e-4 / 15.0,
+            "{}",
+            out.tip.lag
+        );
+        assert!((out.root.flap_moment - 1e-4).abs() < 1e-9);
+        assert!((out.root.flap_shear - 1e-4).abs() < 1e-12);
+        assert!((out.root.lag_moment - 2e-4).abs() < 1e-9);
+        // Equilibrium and EI w'' agree at mid-span for this static case.
+        let mid = &out.stations[5];
+        assert!((mid.loads.flap_moment - 0.5e-4).abs() < 1e-9);
+        assert!((mid.elastic_flap_moment - 0.5e-4).abs() < 1e-9);
+    }
+
+    /// MODEL.md check 5: centrifugal tip elongation m Omega^2 R^3 / (3 EA). The exact solution
+    /// of EA u'' + m Omega^2 (x + u) = 0 is u(R) = tan(kR)/k - R, k^2 = m Omega^2 / EA; the
+    /// simple formula differs from it by (kR)^2 2/5 = 0.4 % here.
+    #[test]
+    fn check5_centrifugal_elongation() {
+        let mut cfg = uniform_config(6, 5.0);
+        cfg.section.ea = 1e4;
+        let mut model = BladeModel::new(cfg).unwrap();
+        model.initialize_steady(0.0, &held(10.0)).unwrap();
+        let u = model.outputs().tip.axial;
+        let k = (100.0f64 / 1e4).sqrt();
+        let exact = k.tan() / k - 1.0;
+        assert!((u - exact).abs() / exact < 1e-5, "{u} vs {exact}");
+        let simple = 100.0 / 3e4;
+        assert!((u - simple).abs() / simple < 5e-3);
+        // Tension at the root from equilibrium: int m Omega^2 (x + u) dx
+        // = 100 (1/2 + int u dx), int u dx = (1 - cos k) / (k^2 cos k) - 1/2.
+        let t = model.outputs().root.tension;
+        let t_exact = 100.0 * (1.0 - k.cos()) / (k * k * k.cos());
+        assert!((t - t_exact).abs() / t_exact < 1e-6, "{t} vs {t_exact}");
+    }
+
+    fn seed_free_vibration(elements: usize, rho: f64, dt: f64, tol: f64, omega: f64) -> BladeModel {
+        seed_released(elements, rho, dt, tol, omega, 1.0, 0.0)
+    }
+
+    fn seed_released(
+        elements: usize,
+        rho: f64,
+        dt: f64,
+        tol: f64,
+        omega: f64,
+        amplitude: f64,
+        damping: f64,
+    ) -> BladeModel {
+        let mut cfg = BladeConfig::default();
+        cfg.elements = elements;
+        cfg.solver.rho_inf = rho;
+        cfg.solver.step = dt;
+        cfg.solver.newton_tolerance = tol;
+        cfg.structural_damping = damping;
+        let mut model = BladeModel::new(cfg).unwrap();
+        // Preload (flap, lag, pitch) at speed, then release: a free vibration in all fields.
+        // Distributed (not point) loads, so that mostly the low modes ring.
+        let mut inputs = held(omega);
+        inputs.loads.station_flap = [5.0 * amplitude; STATION_COUNT];
+        inputs.loads.station_lag = [20.0 * amplitude; STATION_COUNT];
+        inputs.loads.station_pitch = [0.5 * amplitude; STATION_COUNT];
+        model.initialize_steady(0.0, &inputs).unwrap();
+        model.inputs = held(omega);
+        model.f_ext.iter_mut().for_each(|v| *v = 0.0);
+        model.consistent_start(&held(omega)).unwrap();
+        model
+    }
+
+    /// MODEL.md check 6: free vibration at constant Omega, no damping, rho_inf = 1: the energy
+    /// in the rotating frame (T2 - T0 + U) drifts less than 0.1 % of the vibration energy over
+    /// 100 periods of the first flap mode.
+    #[test]
+    fn check6_energy_conservation_in_rotating_frame() {
+        let omega = 100.0;
+        let mut eq = seed_free_vibration(6, 1.0, 1e-3, 1e-9, omega);
+        let h0 = eq.energies().rotating_frame;
+        // The unloaded equilibrium's energy, to measure the vibration energy against.
+        eq.initialize_steady(0.0, &held(omega)).unwrap();
+        let h_eq = eq.energies().rotating_frame;
+        let mut model = seed_free_vibration(6, 1.0, 1e-3, 1e-9, omega);
+        let e_vib = h0 - h_eq;
+        assert!(e_vib > 0.0);
+        let f1 = model.modes(omega, 1).unwrap()[0].frequency_rad_s;
+        let periods = 100.0;
+        let t_end = periods * 2.0 * std::f64::consts::PI / f1;
+        let inputs = held(omega);
+        let mut t = 0.0;
+        let mut worst: f64 = 0.0;
+        while t < t_end {
+            model.step(t, 0.01, &inputs).unwrap();
+            t = model.state().time;
+            let h = model.energies().rotating_frame;
+            worst = worst.max((h - h0).abs());
+        }
+        let drift = worst / e_vib;
+        println!("vibration energy {e_vib:.4e} J, worst drift over {periods} periods {drift:.3e}");
+        assert!(drift < 1e-3, "{drift}");
+    }
+
+    /// MODEL.md check 9 (time): the tip response converges at the scheme's second order under
+    /// step refinement: the largest error over the trajectory (sampled every 10 ms for 0.5 s)
+    /// against a dt/32 reference at dt = 2, 1, 0.5 ms gives measured
+    /// orders in [1.8, 2.3], for rho_inf = 0.9 and 1. The blade is a soft uniform one
+    /// (R = m = EI_flap = 1) rotating at Omega = 3 on two elements, released from a uniform
+    /// flap load: every flap mode of the mesh (up to 190 rad/s) is resolved by these steps;
+    /// unresolved modes would not converge at any step and only blur the measurement.
+    #[test]
+    fn check9_time_step_convergence_order() {
+        let omega = 3.0;
+        for rho in [0.9, 1.0] {
+            let tip = |dt: f64| {
+                let mut cfg = uniform_config(2, 5.0);
+                cfg.section.ea = 1e4;
+                cfg.solver.step = dt;
+                cfg.solver.rho_inf = rho;
+                cfg.solver.newton_tolerance = 1e-10;
+                let mut m = BladeModel::new(cfg).unwrap();
+                let mut inputs = held(omega);
+                inputs.loads.station_flap = [0.1; STATION_COUNT];
+                m.initialize_steady(0.0, &inputs).unwrap();
+                // The trajectory sampled every 10 ms over 0.5 s.
+                (0..50)
+                    .map(|k| {
+                        let r = m.step(k as f64 * 0.01, 0.01, &held(omega)).unwrap();
+                        assert_eq!(r.halvings, 0);
+                        m.outputs().tip.flap
+                    })
+                    .collect::<Vec<f64>>()
+            };
+            let dt = 2e-3;
+            let reference = tip(dt / 32.0);
+            let err = |y: Vec<f64>| {
+                y.iter()
+                    .zip(&reference)
+                    .fold(0.0f64, |a, (p, q)| a.max((p - q).abs()))
+            };
+            let e: Vec<f64> = [dt, dt / 2.0, dt / 4.0]
+                .iter()
+                .map(|h| err(tip(*h)))
+                .collect();
+            let p1 = (e[0] / e[1]).log2();
+            let p2 = (e[1] / e[2]).log2();
+            println!(
+                "rho_inf {rho}: time order {p1:.3}, {p2:.3} (errors {:.2e} {:.2e} {:.2e})",
+                e[0], e[1], e[2]
+            );
+            assert!(
+                (1.8..=2.3).contains(&p1) && (1.8..=2.3).contains(&p2),
+                "orders {p1} {p2}"
+            );
+        }
+    }
+
+    /// MODEL.md check 9 (mesh): on the uniform blade (lambda = 12, uniform mesh) the first flap
+    /// frequency converges at the h^4 rate of cubic Hermite eigenvalues (measured order in
+    /// [3.5, 4.6]); and the seed blade's tip deflection under a distributed load at 206 rad/s
+    /// on the default graded mesh (10 elements) is within 0.1 % of a 48-element solution.
+    #[test]
+    fn check9_mesh_convergence_order() {
+        let f = |n: usize| {
+            let mut cfg = uniform_config(n, 5.0);
+            cfg.mesh_grading = 1.0;
+            BladeModel::new(cfg).unwrap().modes(12.0, 1).unwrap()[0].frequency_rad_s
+        };
+        let (a, b, c) = (f(2), f(4), f(8));
+        let p = ((a - b) / (b - c)).abs().log2();
+        println!("mesh order {p:.3} ({a}, {b}, {c})");
+        assert!((3.5..=4.6).contains(&p), "order {p}");
+        let tip = |n: usize| {
+            let mut cfg = BladeConfig::default();
+            cfg.elements = n;
+            let mut m = BladeModel::new(cfg).unwrap();
+            let mut inputs = held(206.0);
+            inputs.loads.station_flap = [10.0; STATION_COUNT];
+            m.initialize_steady(0.0, &inputs).unwrap();
+            m.outputs().tip.flap
+        };
+        let (coarse, fine) = (tip(DEFAULT_ELEMENTS), tip(48));
+        println!("seed tip flap: {coarse:.6e} (default mesh) vs {fine:.6e} (48 elements)");
+        assert!((coarse - fine).abs() / fine < 1e-3);
+    }
+
+    /// Results do not depend on how an interval is split: communication steps that are
+    /// multiples of the solver step give the same states (to the rounding of the substep times,
+    /// 1e-9 relative); others (shorter substeps) agree closely (1e-3 relative).
+    #[test]
+    fn results_independent_of_communication_step() {
+        let run = |h: f64, t_end: f64| {
+            let mut cfg = BladeConfig::default();
+            cfg.elements = 4;
+            let mut m = BladeModel::new(cfg).unwrap();
+            let inputs = BladeInputs::default();
+            m.initialize(0.0, &inputs).unwrap();
+            let mut k = 0;
+            while m.state().time < t_end - 1e-12 {
+                m.step(m.state().time, h, &inputs).unwrap();
+                k += 1;
+            }
+            (m.outputs(), k)
+        };
+        let (a, _) = run(1e-3, 0.3);
+        let (b, _) = run(1e-2, 0.3);
+        let (c, _) = run(0.1, 0.3);
+        let close = |x: f64, y: f64| (x - y).abs() <= 1e-9 * x.abs().max(y.abs()) + 1e-15;
+        for o in [&b, &c] {
+            println!(
+                "1 ms vs other multiples: lag {} vs {}",
+                a.tip.lag, o.tip.lag
+            );
+            assert!(
+                close(a.tip.lag, o.tip.lag)
+                    && close(a.tip.flap, o.tip.flap)
+                    && close(a.tip.axial, o.tip.axial)
+            );
+        }
+        // A communication step that is not a multiple (0.6 ms: one 0.6 ms substep each) is
+        // simply a finer integration: closer to a 0.5 ms-step reference than the 1 ms run.
+        let (d, _) = run(0.6e-3, 0.3);
+        let (e, _) = run(0.5e-3, 0.3);
+        println!(
+            "tip lag: 1 ms {}, 0.6 ms {}, 0.5 ms {}",
+            a.tip.lag, d.tip.lag, e.tip.lag
+        );
+        assert!((d.tip.lag - e.tip.lag).abs() < (a.tip.lag - e.tip.lag).abs());
+    }
+
+    /// A saved state continues bit for bit after a restore (including the Newton memory).
+    #[test]
+    fn state_round_trip_is_bit_exact() {
+        let mut cfg = BladeConfig::default();
+        cfg.elements = 4;
+        let mut m = BladeModel::new(cfg).unwrap();
+        let inputs = BladeInputs::default();
+        m.initialize(0.0, &inputs).unwrap();
+        m.step(0.0, 0.2, &inputs).unwrap();
+        let saved = m.state().to_vec();
+        m.step(0.2, 0.1, &inputs).unwrap();
+        let first = m.state().clone();
+        // A fresh model restored from the flat vector.
+        let mut other = BladeModel::new(cfg).unwrap();
+        other
+            .set_state(BladeState::from_slice(&saved, other.dof_count()).unwrap())
+            .unwrap();
+        other.step(0.2, 0.1, &inputs).unwrap();
+        assert_eq!(&first, other.state());
+        // And the same model restored.
+        m.set_state(BladeState::from_slice(&saved, m.dof_count()).unwrap())
+            .unwrap();
+        m.step(0.2, 0.1, &inputs).unwrap();
+        assert_eq!(&first, m.state());
+        assert!(BladeState::from_slice(&saved[..saved.len() - 1], m.dof_count()).is_err());
+    }
+
+    /// A non-finite input is reported, never passed on, and the state stays where it was.
+    #[test]
+    fn non_finite_input_is_an_error_and_state_is_kept() {
+        let mut cfg = BladeConfig::default();
+        cfg.elements = 3;
+        let mut m = BladeModel::new(cfg).unwrap();
+        let mut inputs = held(50.0);
+        m.initialize_steady(0.0, &inputs).unwrap();
+        let before = m.state().clone();
+        inputs.loads.tip_flap = f64::NAN;
+        assert!(matches!(
+            m.step(0.0, 0.01, &inputs),
+            Err(BladeError::NonFinite { .. })
+        ));
+        assert_eq!(&before, m.state());
+        assert!(matches!(
+            m.step(0.5, 0.01, &held(50.0)),
+            Err(BladeError::TimeMismatch { .. })
+        ));
+    }
+
+    /// Invalid configurations are refused with the FMU variable's name.
+    #[test]
+    fn invalid_config_names_the_variable() {
+        let mut cfg = BladeConfig::default();
+        cfg.elements = 0;
+        assert!(
+            BladeModel::new(cfg)
+                .unwrap_err()
+                .to_string()
+                .contains("blade.elements")
+        );
+        let mut cfg = BladeConfig::default();
+        cfg.solver.step = -1.0;
+        assert!(
+            BladeModel::new(cfg)
+                .unwrap_err()
+                .to_string()
+                .contains("solver.step")
+        );
+        let mut cfg = BladeConfig::default();
+        cfg.solver.rho_inf = 1.5;
+        assert!(
+            BladeModel::new(cfg)
+                .unwrap_err()
+                .to_string()
+                .contains("solver.rho_inf")
+        );
+    }
+
+    /// The seed case stays finite: the first 0.5 s of the spin-up, then 300 steps at 206 rad/s
+    /// from the centrifugal equilibrium.
+    #[test]
+    fn seed_case_smoke() {
+        let mut m = BladeModel::new(BladeConfig::default()).unwrap();
+        let inputs = BladeInputs::default();
+        m.initialize(0.0, &inputs).unwrap();
+        m.step(0.0, 0.5, &inputs).unwrap();
+        let o = m.outputs();
+        assert!((o.omega - 10.3).abs() < 1e-9);
+        // Euler term: the blade lags back (negative v) under the start-up torque.
+        assert!(o.tip.lag < 0.0 && o.tip.lag.is_finite());
+        let steady = held(206.0);
+        m.initialize_steady(0.0, &steady).unwrap();
+        let r = m.step(0.0, 0.3, &steady).unwrap();
+        let o = m.outputs();
+        println!("{r:?} tip {:?}", o.tip);
+        assert!(o.tip.flap.abs() < 1e-6 && o.tip.axial > 0.0);
+        assert!(
+            o.stations
+                .iter()
+                .all(|s| s.loads.flap_moment.is_finite() && s.flap_moment_nd.is_finite())
+        );
+    }
+
+    /// Speed benchmark (release: `cargo test --release -- --ignored --nocapture bench`): the
+    /// seed case's last second of spin-up and first second at full speed.
+    #[test]
+    #[ignore]
+    fn bench_seed_case_step_cost() {
+        let tol_env = std::env::var("BLADE_BENCH_TOL")
+            .ok()
+            .and_then(|v| v.parse().ok());
+        for n in [5, 10, 20, 50, 100] {
+            let mut cfg = BladeConfig::default();
+            cfg.elements = n;
+            if let Some(t) = tol_env {
+                cfg.solver.newton_tolerance = t;
+            }
+            if let Some(r) = std::env::var("BLADE_BENCH_REFRESH")
+                .ok()
+                .and_then(|v| v.parse().ok())
+            {
+                cfg.solver.tangent_refresh = r;
+            }
+            let mut m = BladeModel::new(cfg).unwrap();
+            let inputs = BladeInputs::default();
+            m.initialize_steady(9.0, &inputs).unwrap();
+            let start = std::time::Instant::now();
+            let mut iters = 0;
+            let mut refresh = 0;
+            let mut t = 9.0;
+            while t < 11.0 - 1e-9 {
+                let r = m.step(t, 0.01, &inputs).unwrap();
+                iters += r.newton_iterations;
+                refresh += r.tangent_refreshes;
+                t = m.state().time;
+            }
+            let el = start.elapsed().as_secs_f64();
+            println!(
+                "{n:4} elements: {:.2} us/step, {:.1}x real time, {:.2} Newton iterations/step, {refresh} matrix rebuilds, tip flap {:.3e} lag {:.3e}",
+                el / 2000.0 * 1e6,
+                2.0 / el,
+                iters as f64 / 2000.0,
+                m.outputs().tip.flap,
+                m.outputs().tip.lag
+            );
+        }
+    }
+}
+
+#[cfg(test)]
+#[allow(clippy::field_reassign_with_default)]
+mod timing {
+    use super::*;
+
+    /// Cost of the pieces of a Newton iteration (release: `cargo test --release -- --ignored
+    /// --nocapture piece_costs`).
+    #[test]
+    #[ignore]
+    fn piece_costs() {
+        for n_el in [10, 20, 50] {
+            let mut cfg = BladeConfig::default();
+            cfg.elements = n_el;
+            let st = Structure::new(&cfg);
+            let n = st.ndof;
+            let drive = st.drive(0.0, 206.0, 0.0, [0.0; 3]);
+            let q: Vec<f64> = (0..n).map(|i| 1e-4 * (i as f64).sin()).collect();
+            let mut out = vec![0.0; n];
+            let reps = 20000;
+            let t = std::time::Instant::now();
+            for _ in 0..reps {
+                st.forces(&drive, &q, &q, &q, &mut out);
+                std::hint::black_box(&out);
+            }
+            let f = t.elapsed().as_secs_f64() / reps as f64 * 1e6;
+            let mut band = BandMatrix::new(n, 15, 15);
+            let t = std::time::Instant::now();
+            st.jacobian(&drive, &q, &q, &q, [1.0, 2000.0, 4e6], |i, j, v| {
+                band.add(i, j, v)
+            });
+            band.factor().unwrap();
+            let jac = t.elapsed().as_secs_f64() * 1e6;
+            let t = std::time::Instant::now();
+            for _ in 0..reps {
+                out.copy_from_slice(&q);
+                band.solve(&mut out);
+                std::hint::black_box(&out);
+            }
+            let s = t.elapsed().as_secs_f64() / reps as f64 * 1e6;
+            let mut m = BladeModel::new(cfg).unwrap();
+            m.initialize_steady(0.0, &BladeInputs::default()).unwrap();
+            let t = std::time::Instant::now();
+            for _ in 0..2000 {
+                std::hint::black_box(m.outputs());
+            }
+            let o = t.elapsed().as_secs_f64() / 2000.0 * 1e6;
+            println!(
+                "{n_el} elements: forces {f:.2} us, band solve {s:.2} us, jacobian + factor {jac:.1} us, outputs() {o:.1} us"
+            );
+        }
+    }
+
+    /// The whole seed case from rest (start-up at 20.6 rad/s^2 for 10 s, 5 s at 206 rad/s, and
+    /// on to 60 s), 1 ms steps: stays finite and bounded (release: `cargo test --release --
+    /// --ignored --nocapture seed_full_case`).
+    #[test]
+    #[ignore]
+    fn seed_full_case() {
+        for n in [10, 20] {
+            let mut cfg = BladeConfig::default();
+            cfg.elements = n;
+            let mut m = BladeModel::new(cfg).unwrap();
+            let inputs = BladeInputs::default();
+            m.initialize(0.0, &inputs).unwrap();
+            let start = std::time::Instant::now();
+            let mut worst_lag: f64 = 0.0;
+            let mut iters = 0;
+            for k in 0..6000 {
+                let r = m.step(k as f64 * 0.01, 0.01, &inputs).unwrap();
+                iters += r.newton_iterations;
+                let o = m.outputs();
+                assert!(o.tip.lag.is_finite() && o.root.lag_moment.is_finite());
+                worst_lag = worst_lag.max(o.tip.lag.abs());
+                if k % 500 == 499 {
+                    println!(
+                        "{n} el t {:5.1} s omega {:6.1} tip lag {:.3e} axial {:.3e} root lag moment {:.2} N m, tension {:.0} N",
+                        o.time, o.omega, o.tip.lag, o.tip.axial, o.root.lag_moment, o.root.tension
+                    );
+                }
+            }
+            let el = start.elapsed().as_secs_f64();
+            println!(
+                "{n} elements: 60 s simulated in {el:.2} s ({:.0}x real time), {:.2} iterations/step, max |tip lag| {worst_lag:.3e} m",
+                60.0 / el,
+                iters as f64 / 60000.0
+            );
+        }
+    }
+}

@@ -1,0 +1,243 @@
+//! Scalars for the element routines: `f64` on the time-step hot path, and a forward-mode
+//! dual number [`Dual`] that carries the derivatives with respect to the 16 element degrees
+//! of freedom, so that tangent, mass, damping and stiffness matrices come out of the same
+//! code as the residual, exactly (no finite differences, no hand-derived Jacobian to keep in step).
+
+use std::ops::{Add, AddAssign, Mul, Neg, Sub, SubAssign};
+
+/// The arithmetic the element routines need.
+pub trait Real:
+    Copy
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Neg<Output = Self>
+    + Add<f64, Output = Self>
+    + Sub<f64, Output = Self>
+    + Mul<f64, Output = Self>
+    + AddAssign
+    + SubAssign
+{
+    /// A constant (zero derivative).
+    fn cst(v: f64) -> Self;
+    /// The value part.
+    fn value(self) -> f64;
+    /// `(sin, cos)`.
+    fn sin_cos(self) -> (Self, Self);
+}
+
+impl Real for f64 {
+    #[inline(always)]
+    fn cst(v: f64) -> Self {
+        v
+    }
+    #[inline(always)]
+    fn value(self) -> f64 {
+        self
+    }
+    #[inline(always)]
+    fn sin_cos(self) -> (Self, Self) {
+        f64::sin_cos(self)
+    }
+}
+
+/// A value and its derivatives with respect to `N` seeds.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Dual<const N: usize> {
+    /// Value.
+    pub v: f64,
+    /// Derivatives.
+    pub d: [f64; N],
+}
+
+impl<const N: usize> Dual<N> {
+    /// A value with derivative `slope` along seed `k`.
+    pub fn seeded(v: f64, k: usize, slope: f64) -> Self {
+        let mut d = [0.0; N];
+        d[k] = slope;
+        Self { v, d }
+    }
+}
+
+impl<const N: usize> Add for Dual<N> {
+    type Output = Self;
+    #[inline(always)]
+    fn add(mut self, o: Self) -> Self {
+        self.v += o.v;
+        for (a, b) in self.d.iter_mut().zip(o.d.iter()) {
+            *a += *b;
+        }
+        self
+    }
+}
+
+impl<const N: usize> Sub for Dual<N> {
+    type Output = Self;
+    #[inline(always)]
+    fn sub(mut self, o: Self) -> Self {
+        self.v -= o.v;
+        for (a, b) in self.d.iter_mut().zip(o.d.iter()) {
+            *a -= *b;
+        }
+        self
+    }
+}
+
+impl<const N: usize> Mul for Dual<N> {
+    type Output = Self;
+    #[inline(always)]
+    fn mul(self, o: Self) -> Self {
+        let mut d = [0.0; N];
+        for ((r, a), b) in d.iter_mut().zip(self.d.iter()).zip(o.d.iter()) {
+            *r = a * o.v + b * self.v;
+        }
+        Self { v: self.v * o.v, d }
+    }
+}
+
+impl<const N: usize> Neg for Dual<N> {
+    type Output = Self;
+    #[inline(always)]
+    fn neg(mut self) -> Self {
+        self.v = -self.v;
+        for a in self.d.iter_mut() {
+            *a = -*a;
+        }
+        self
+    }
+}
+
+impl<const N: usize> Add<f64> for Dual<N> {
+    type Output = Self;
+    #[inline(always)]
+    fn add(mut self, o: f64) -> Self {
+        self.v += o;
+        self
+    }
+}
+
+impl<const N: usize> Sub<f64> for Dual<N> {
+    type Output = Self;
+    #[inline(always)]
+    fn sub(mut self, o: f64) -> Self {
+        self.v -= o;
+        self
+    }
+}
+
+impl<const N: usize> Mul<f64> for Dual<N> {
+    type Output = Self;
+    #[inline(always)]
+    fn mul(mut self, o: f64) -> Self {
+        self.v *= o;
+        for a in self.d.iter_mut() {
+            *a *= o;
+        }
+        self
+    }
+}
+
+impl<const N: usize> AddAssign for Dual<N> {
+    #[inline(always)]
+    fn add_assign(&mut self, o: Self) {
+        *self = *self + o;
+    }
+}
+
+impl<const N: usize> SubAssign for Dual<N> {
+    #[inline(always)]
+    fn sub_assign(&mut self, o: Self) {
+        *self = *self - o;
+    }
+}
+
+impl<const N: usize> Real for Dual<N> {
+    #[inline(always)]
+    fn cst(v: f64) -> Self {
+        Self { v, d: [0.0; N] }
+    }
+    #[inline(always)]
+    fn value(self) -> f64 {
+        self.v
+    }
+    #[inline(always)]
+    fn sin_cos(self) -> (Self, Self) {
+        let (s, c) = self.v.sin_cos();
+        let mut ds = [0.0; N];
+        let mut dc = [0.0; N];
+        for ((a, b), d) in ds.iter_mut().zip(dc.iter_mut()).zip(self.d.iter()) {
+            *a = c * d;
+            *b = -s * d;
+        }
+        (Self { v: s, d: ds }, Self { v: c, d: dc })
+    }
+}
+
+/// A 3-vector of any [`Real`].
+#[derive(Clone, Copy, Debug)]
+pub struct V3<T> {
+    pub x: T,
+    pub y: T,
+    pub z: T,
+}
+
+impl<T: Real> V3<T> {
+    #[inline(always)]
+    pub fn new(x: T, y: T, z: T) -> Self {
+        Self { x, y, z }
+    }
+    #[inline(always)]
+    pub fn plus(self, o: Self) -> Self {
+        Self::new(self.x + o.x, self.y + o.y, self.z + o.z)
+    }
+    #[inline(always)]
+    pub fn scale(self, k: f64) -> Self {
+        Self::new(self.x * k, self.y * k, self.z * k)
+    }
+    #[inline(always)]
+    pub fn dot(self, o: Self) -> T {
+        self.x * o.x + self.y * o.y + self.z * o.z
+    }
+    /// `w x self` with a constant `w`.
+    #[inline(always)]
+    pub fn crossed_by(self, w: &[f64; 3]) -> Self {
+        Self::new(
+            self.z * w[1] - self.y * w[2],
+            self.x * w[2] - self.z * w[0],
+            self.y * w[0] - self.x * w[1],
+        )
+    }
+    /// `self x o`.
+    #[inline(always)]
+    pub fn cross(self, o: Self) -> Self {
+        Self::new(
+            self.y * o.z - self.z * o.y,
+            self.z * o.x - self.x * o.z,
+            self.x * o.y - self.y * o.x,
+        )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn dual_product_and_trig_rules() {
+        // d/dx (x sin x) = sin x + x cos x, exact to rounding.
+        let x = Dual::<2>::seeded(0.7, 0, 1.0);
+        let (s, _) = x.sin_cos();
+        let y = x * s;
+        let exact = 0.7f64.sin() + 0.7 * 0.7f64.cos();
+        assert!((y.d[0] - exact).abs() < 1e-15);
+        assert_eq!(y.d[1], 0.0);
+    }
+
+    #[test]
+    fn cross_product_by_constant() {
+        let r = V3::new(1.0, 2.0, 3.0);
+        let w = [0.0, 0.0, 2.0];
+        let c = r.crossed_by(&w); // w x r = (-2*2, 2*1, 0)
+        assert_eq!((c.x, c.y, c.z), (-4.0, 2.0, 0.0));
+    }
+}

@@ -1,0 +1,802 @@
+//! RotorBlade.fmu: the rotating elastic hingeless blade of [`crate::blade`] (MODEL.md
+//! sections 2, 3, 6, 7), with the seed's start-up or an input rotor speed, and external tip and
+//! distributed loads as inputs.
+//!
+//! Glue only: the variable table (FMU.md names) and the mapping of values to the physics.
+
+use crate::blade::loads::Station;
+use crate::blade::{
+    BladeConfig, BladeError, BladeInputs, BladeModel, BladeOutputs, BladeState, ExternalLoads,
+    RotorSpeed, STATION_COUNT, SectionProperties, SolverSettings, SpinUp,
+};
+use crate::fmi::logging::Logger;
+use crate::fmi::model::{DefaultExperiment, Model, ModelInfo, StepError, Values};
+use crate::fmi::serialization::{StateReader, StateWriter};
+use crate::fmi::variables::{EnumType, Kind, Variable};
+
+/// `rotor.speed_mode`.
+pub const SPEED_MODE: EnumType = EnumType {
+    name: "RotorSpeedMode",
+    items: &[
+        (
+            "schedule",
+            "The built-in start-up: constant acceleration rotor.spinup_acceleration for rotor.spinup_duration, then constant speed",
+        ),
+        (
+            "input",
+            "Rotor speed from rotor.omega_input and rotor.omega_dot_input, held over each communication step",
+        ),
+    ],
+};
+
+/// `initial.state`.
+pub const INITIAL_STATE: EnumType = EnumType {
+    name: "InitialState",
+    items: &[
+        (
+            "undeformed",
+            "Start undeformed and at rest relative to the hub (the seed's start-up from rest)",
+        ),
+        (
+            "steady",
+            "Start from the static centrifugal equilibrium at the rotor speed of the start time",
+        ),
+    ],
+};
+
+/// Reads one output from the blade's outputs.
+type ScalarOutput = fn(&BladeOutputs) -> f64;
+/// Reads one output of a station.
+type StationOutput = fn(&Station) -> f64;
+
+/// The value references of the table, built together with it (see [`table`]).
+#[derive(Clone, Debug, Default)]
+pub struct Refs {
+    // parameters
+    length: u32,
+    mass_per_length: u32,
+    ei_flap: u32,
+    ei_lag: u32,
+    gj: u32,
+    ea: u32,
+    k_m1_sq: u32,
+    k_m2_sq: u32,
+    k_a_sq: u32,
+    cg_offset: u32,
+    tension_axis_offset: u32,
+    eb1: u32,
+    eb2: u32,
+    ec1: u32,
+    chord: u32,
+    pretwist: u32,
+    elements: u32,
+    mesh_grading: u32,
+    structural_damping: u32,
+    root_offset: u32,
+    gravity: u32,
+    speed_mode: u32,
+    spinup_acceleration: u32,
+    spinup_duration: u32,
+    initial_state: u32,
+    solver_step: u32,
+    rho_inf: u32,
+    newton_tolerance: u32,
+    // inputs
+    omega_input: u32,
+    omega_dot_input: u32,
+    tip_force_flap: u32,
+    tip_force_lag: u32,
+    station_load: [[u32; 3]; STATION_COUNT],
+    // outputs
+    scalar_outputs: Vec<(u32, ScalarOutput)>,
+    station_outputs: [Vec<(u32, StationOutput)>; STATION_COUNT],
+}
+
+/// A table and the value references into it, made in one pass so that they cannot disagree.
+struct Builder {
+    vars: Vec<Variable>,
+}
+
+impl Builder {
+    fn add(&mut self, v: Variable) -> u32 {
+        self.vars.push(v);
+        (self.vars.len() - 1) as u32
+    }
+}
+
+fn real_param(
+    name: &str,
+    unit: &'static str,
+    start: f64,
+    min: Option<f64>,
+    desc: &str,
+) -> Variable {
+    Variable::real(name, Kind::FixedParameter, unit, desc)
+        .start(start)
+        .range(min, None)
+}
+
+/// The RotorBlade variable table and its value references.
+pub fn table() -> (Vec<Variable>, Refs) {
+    let s = SectionProperties::seed_blade();
+    let c = BladeConfig::default();
+    let mut b = Builder { vars: Vec::new() };
+    let mut r = Refs::default();
+    let pos = Some(0.0);
+
+    r.length = b.add(
+        real_param(
+            "blade.length",
+            "m",
+            c.length,
+            Some(1e-3),
+            "Blade length R from the root to the tip (seed: 1.1 m)",
+        )
+        .range(Some(1e-3), Some(100.0)),
+    );
+    r.mass_per_length = b.add(real_param(
+        "blade.mass_per_length",
+        "kg/m",
+        s.mass_per_length,
+        Some(1e-9),
+        "Mass per unit length m (seed Appendix C)",
+    ));
+    r.ei_flap = b.add(real_param(
+        "blade.EI_flap",
+        "N.m2",
+        s.ei_flap,
+        Some(1e-9),
+        "Flap bending stiffness EI_y' (seed Appendix C: 10.56 N m^2)",
+    ));
+    r.ei_lag = b.add(real_param(
+        "blade.EI_lag",
+        "N.m2",
+        s.ei_lag,
+        Some(1e-9),
+        "Lag (chordwise) bending stiffness EI_z'",
+    ));
+    r.gj = b.add(real_param(
+        "blade.GJ",
+        "N.m2",
+        s.gj,
+        Some(1e-9),
+        "Torsional stiffness GJ",
+    ));
+    r.ea = b.add(real_param(
+        "blade.EA",
+        "N",
+        s.ea,
+        Some(1e-9),
+        "Axial stiffness EA (E = 73.1 GPa times the seed's A)",
+    ));
+    r.k_m1_sq = b.add(real_param(
+        "blade.k_m1_sq",
+        "m2",
+        s.k_m1_sq,
+        pos,
+        "Thickness-wise mass radius of gyration squared k_m1^2",
+    ));
+    r.k_m2_sq = b.add(real_param(
+        "blade.k_m2_sq",
+        "m2",
+        s.k_m2_sq,
+        pos,
+        "Chordwise mass radius of gyration squared k_m2^2",
+    ));
+    r.k_a_sq = b.add(real_param(
+        "blade.k_A_sq",
+        "m2",
+        s.k_a_sq,
+        pos,
+        "Polar radius of gyration of the area k_A^2 (trapeze effect)",
+    ));
+    r.cg_offset = b.add(
+        Variable::real(
+            "blade.cg_offset",
+            Kind::FixedParameter,
+            "m",
+            "Centre-of-mass offset e ahead of the elastic axis",
+        )
+        .start(s.cg_offset),
+    );
+    r.tension_axis_offset = b.add(
+        Variable::real(
+            "blade.tension_axis_offset",
+            Kind::FixedParameter,
+            "m",
+            "Tension-axis offset e_A ahead of the elastic axis",
+        )
+        .start(s.tension_axis_offset),
+    );
+    r.eb1 = b.add(real_param(
+        "blade.EB1",
+        "N.m4",
+        s.eb1,
+        pos,
+        "Section constant E B1",
+    ));
+    r.eb2 = b.add(
+        Variable::real(
+            "blade.EB2",
+            Kind::FixedParameter,
+            "N.m3",
+            "Section constant E B2",
+        )
+        .start(s.eb2),
+    );
+    r.ec1 = b.add(real_param(
+        "blade.EC1",
+        "N.m4",
+        s.ec1,
+        pos,
+        "Warping rigidity E C1 (seed: 0)",
+    ));
+    r.chord = b.add(real_param(
+        "blade.chord",
+        "m",
+        s.chord,
+        Some(1e-6),
+        "Chord c (seed: 7.53 cm)",
+    ));
+    r.pretwist = b.add(
+        Variable::real(
+            "blade.pretwist",
+            Kind::FixedParameter,
+            "rad/m",
+            "Built-in twist rate theta'",
+        )
+        .start(s.pretwist),
+    );
+    r.elements = b.add(
+        Variable::integer(
+            "blade.elements",
+            Kind::FixedParameter,
+            "Number of finite elements along the span",
+        )
+        .start(c.elements as i32)
+        .range(Some(1.0), Some(2000.0)),
+    );
+    r.mesh_grading = b.add(
+        real_param("blade.mesh_grading", "", c.mesh_grading, Some(1.0), "Ratio of the tip element's length to the root element's (refines toward the root boundary layer)")
+            .range(Some(1.0), Some(1000.0)),
+    );
+    r.structural_damping = b.add(
+        real_param(
+            "blade.structural_damping",
+            "s",
+            c.structural_damping,
+            pos,
+            "Stiffness-proportional structural damping coefficient (0: none)",
+        )
+        .range(pos, Some(0.999)),
+    );
+    r.root_offset = b.add(real_param(
+        "hub.blade_root_offset",
+        "m",
+        c.root_offset,
+        pos,
+        "Radial distance of the blade root from the shaft (seed: 0)",
+    ));
+    r.gravity = b.add(
+        real_param(
+            "environment.gravity",
+            "m/s2",
+            c.gravity,
+            pos,
+            "Gravity along the hub's -Z axis (0: off, the default)",
+        )
+        .range(pos, Some(999.0)),
+    );
+    r.speed_mode = b.add(
+        Variable::enumeration(
+            "rotor.speed_mode",
+            Kind::FixedParameter,
+            &SPEED_MODE,
+            "Source of the rotor speed: the built-in start-up schedule or the inputs",
+        )
+        .start(1),
+    );
+    let spin = SpinUp::default();
+    r.spinup_acceleration = b.add(
+        Variable::real(
+            "rotor.spinup_acceleration",
+            Kind::FixedParameter,
+            "rad/s2",
+            "Angular acceleration of the start-up schedule (seed: 20.6 rad/s^2)",
+        )
+        .start(spin.acceleration)
+        .range(Some(-1e4), Some(1e4)),
+    );
+    r.spinup_duration = b.add(real_param(
+        "rotor.spinup_duration",
+        "s",
+        spin.duration,
+        pos,
+        "Duration of the start-up; constant speed afterwards (seed: 10 s)",
+    ));
+    r.initial_state = b.add(Variable::enumeration("initial.state", Kind::FixedParameter, &INITIAL_STATE, "How the blade starts: undeformed at rest, or in the static equilibrium at the start speed").start(1));
+    r.solver_step = b.add(
+        real_param(
+            "solver.step",
+            "s",
+            c.solver.step,
+            Some(1e-7),
+            "Largest internal time step of the generalized-alpha integrator (seed: 1 ms)",
+        )
+        .range(Some(1e-7), Some(0.1)),
+    );
+    r.rho_inf = b.add(
+        real_param("solver.rho_inf", "", c.solver.rho_inf, pos, "Spectral radius at infinite frequency of the generalized-alpha scheme (1: no numerical damping)")
+            .range(pos, Some(1.0)),
+    );
+    r.newton_tolerance = b.add(
+        real_param(
+            "solver.newton_tolerance",
+            "",
+            c.solver.newton_tolerance,
+            Some(1e-12),
+            "Newton tolerance as a fraction of the blade's weight m R g",
+        )
+        .range(Some(1e-12), Some(0.5)),
+    );
+
+    r.omega_input = b.add(
+        Variable::real(
+            "rotor.omega_input",
+            Kind::Input,
+            "rad/s",
+            "Rotor speed when rotor.speed_mode = input",
+        )
+        .start(0.0),
+    );
+    r.omega_dot_input = b.add(
+        Variable::real(
+            "rotor.omega_dot_input",
+            Kind::Input,
+            "rad/s2",
+            "Rotor angular acceleration when rotor.speed_mode = input",
+        )
+        .start(0.0),
+    );
+    r.tip_force_flap = b.add(
+        Variable::real(
+            "tip.force_flap",
+            Kind::Input,
+            "N",
+            "External tip force along the blade's flap axis (up)",
+        )
+        .start(0.0),
+    );
+    r.tip_force_lag = b.add(
+        Variable::real(
+            "tip.force_lag",
+            Kind::Input,
+            "N",
+            "External tip force along the blade's lag axis (toward the leading edge)",
+        )
+        .start(0.0),
+    );
+    for k in 0..STATION_COUNT {
+        let n = k + 1;
+        let x = k as f64 / 10.0;
+        r.station_load[k] = [
+            b.add(Variable::real(format!("station[{n}].load_flap"), Kind::Input, "N/m", &format!("External flap load per unit length at x/R = {x:.1} (interpolated linearly between stations)")).start(0.0)),
+            b.add(Variable::real(format!("station[{n}].load_lag"), Kind::Input, "N/m", &format!("External lag load per unit length at x/R = {x:.1}")).start(0.0)),
+            b.add(Variable::real(format!("station[{n}].load_pitch"), Kind::Input, "N.m/m", &format!("External pitching moment per unit length about the elastic axis at x/R = {x:.1}")).start(0.0)),
+        ];
+    }
+
+    let scalars: [(&str, &'static str, &str, ScalarOutput); 21] = [
+        ("rotor.omega", "rad/s", "Rotor speed Omega", |o| o.omega),
+        (
+            "rotor.azimuth",
+            "rad",
+            "Rotor azimuth psi (not wrapped)",
+            |o| o.azimuth,
+        ),
+        (
+            "tip.axial",
+            "m",
+            "Elastic axial displacement u of the tip",
+            |o| o.tip.axial,
+        ),
+        ("tip.lag", "m", "Lag deflection v of the tip", |o| o.tip.lag),
+        ("tip.flap", "m", "Flap deflection w of the tip", |o| {
+            o.tip.flap
+        }),
+        ("tip.twist", "rad", "Elastic twist phi of the tip", |o| {
+            o.tip.twist
+        }),
+        (
+            "root.tension",
+            "N",
+            "Tension at the root, from equilibrium of the whole blade",
+            |o| o.root.tension,
+        ),
+        ("root.lag_shear", "N", "Lag shear force at the root", |o| {
+            o.root.lag_shear
+        }),
+        (
+            "root.flap_shear",
+            "N",
+            "Flap shear force at the root",
+            |o| o.root.flap_shear,
+        ),
+        (
+            "root.torque",
+            "N.m",
+            "Torque about the elastic axis at the root",
+            |o| o.root.torque,
+        ),
+        (
+            "root.flap_moment",
+            "N.m",
+            "Flap bending moment at the root",
+            |o| o.root.flap_moment,
+        ),
+        (
+            "root.lag_moment",
+            "N.m",
+            "Lag bending moment at the root",
+            |o| o.root.lag_moment,
+        ),
+        (
+            "hub.force_x",
+            "N",
+            "Force of the blade on the hub, hub X (aft)",
+            |o| o.hub_force[0],
+        ),
+        (
+            "hub.force_y",
+            "N",
+            "Force of the blade on the hub, hub Y (starboard)",
+            |o| o.hub_force[1],
+        ),
+        (
+            "hub.force_z",
+            "N",
+            "Force of the blade on the hub, hub Z (up)",
+            |o| o.hub_force[2],
+        ),
+        (
+            "hub.moment_x",
+            "N.m",
+            "Moment of the blade on the hub about its centre, hub X",
+            |o| o.hub_moment[0],
+        ),
+        (
+            "hub.moment_y",
+            "N.m",
+            "Moment of the blade on the hub about its centre, hub Y",
+            |o| o.hub_moment[1],
+        ),
+        (
+            "hub.moment_z",
+            "N.m",
+            "Moment of the blade on the hub about its centre, hub Z",
+            |o| o.hub_moment[2],
+        ),
+        (
+            "energy.kinetic",
+            "J",
+            "Kinetic energy of the blade's absolute motion",
+            |o| o.energy.kinetic,
+        ),
+        ("energy.strain", "J", "Strain energy of the blade", |o| {
+            o.energy.strain
+        }),
+        (
+            "energy.rotating_frame",
+            "J",
+            "Energy in the rotating frame T2 - T0 + U (conserved at constant speed without damping or loads)",
+            |o| o.energy.rotating_frame,
+        ),
+    ];
+    for (name, unit, desc, f) in scalars {
+        let vr = b.add(Variable::real(name, Kind::Output, unit, desc));
+        r.scalar_outputs.push((vr, f));
+    }
+    let per_station: [(&str, &'static str, &str, StationOutput); 13] = [
+        ("flap", "m", "Flap deflection w", |s| s.flap),
+        ("lag", "m", "Lag deflection v", |s| s.lag),
+        ("twist", "rad", "Elastic twist phi", |s| s.twist),
+        (
+            "flap_moment",
+            "N.m",
+            "Flap bending moment, from equilibrium of the part outboard",
+            |s| s.loads.flap_moment,
+        ),
+        (
+            "lag_moment",
+            "N.m",
+            "Lag bending moment, from equilibrium of the part outboard",
+            |s| s.loads.lag_moment,
+        ),
+        ("flap_shear", "N", "Flap shear force", |s| {
+            s.loads.flap_shear
+        }),
+        ("lag_shear", "N", "Lag shear force", |s| s.loads.lag_shear),
+        ("torque", "N.m", "Torque about the elastic axis", |s| {
+            s.loads.torque
+        }),
+        ("tension", "N", "Tension", |s| s.loads.tension),
+        (
+            "flap_moment_nd",
+            "",
+            "Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4",
+            |s| s.flap_moment_nd,
+        ),
+        ("flap_shear_nd", "", "Flap shear / (m Omega^2 R)", |s| {
+            s.flap_shear_nd
+        }),
+        (
+            "lag_moment_nd",
+            "",
+            "Lag bending moment / (m Omega^2 R^2)",
+            |s| s.lag_moment_nd,
+        ),
+        ("lag_shear_nd", "", "Lag shear / (m Omega^2 R)", |s| {
+            s.lag_shear_nd
+        }),
+    ];
+    for k in 0..STATION_COUNT {
+        let x = k as f64 / 10.0;
+        for (field, unit, desc, f) in per_station {
+            let vr = b.add(Variable::real(
+                format!("station[{}].{field}", k + 1),
+                Kind::Output,
+                unit,
+                &format!("{desc} at x/R = {x:.1}"),
+            ));
+            r.station_outputs[k].push((vr, f));
+        }
+    }
+    (b.vars, r)
+}
+
+const DOCUMENTATION: &str = r#"
+<p>A rotating, uniform, hingeless helicopter blade with elastic flap <i>w</i>, lag <i>v</i>,
+twist <i>&phi;</i> and extension <i>u</i>, after the moderate-deflection theory of Hodges and
+Dowell (NASA TN D-7818) that the seed paper follows. The inertial loads come from the exact
+kinematics of the rotating hub frame (centrifugal, Coriolis and angular-acceleration terms); the
+weak form from Hamilton's principle is discretized by Galerkin finite elements (cubic Hermite in
+every field) and integrated by the implicit generalized-alpha method (Chung and Hulbert 1993)
+with Newton iterations on a banded solver. Spanwise moments and shears are recovered from the
+equilibrium of everything outboard of each station (seed Eqs. 4-6), which reads the root
+boundary layer right on a coarse mesh.</p>
+<p>Defaults: the seed's blade (Appendix C, NACA 0012 aluminium shell, 1.1 m) and manoeuvre
+(20.6 rad/s<sup>2</sup> for 10 s, then 206 rad/s). Sources of truth: MODEL.md sections 2, 3, 6
+and the checks of section 8 (rotating cantilever frequencies of Wright et al. 1982 within 0.3%,
+lag and torsion relations, statics, energy conservation, convergence order).</p>
+"#;
+
+/// The RotorBlade FMU.
+#[derive(Clone, Debug)]
+pub struct RotorBlade {
+    blade: BladeModel,
+    refs: Refs,
+    speed_mode_input: bool,
+    spin_up: SpinUp,
+}
+
+fn config(values: &Values, r: &Refs) -> BladeConfig {
+    let v = |vr: u32| values.real(vr);
+    let defaults = BladeConfig::default();
+    BladeConfig {
+        length: v(r.length),
+        section: SectionProperties {
+            mass_per_length: v(r.mass_per_length),
+            cg_offset: v(r.cg_offset),
+            k_m1_sq: v(r.k_m1_sq),
+            k_m2_sq: v(r.k_m2_sq),
+            ea: v(r.ea),
+            ei_flap: v(r.ei_flap),
+            ei_lag: v(r.ei_lag),
+            gj: v(r.gj),
+            k_a_sq: v(r.k_a_sq),
+            tension_axis_offset: v(r.tension_axis_offset),
+            eb1: v(r.eb1),
+            eb2: v(r.eb2),
+            ec1: v(r.ec1),
+            chord: v(r.chord),
+            pretwist: v(r.pretwist),
+        },
+        elements: values.integer(r.elements).max(0) as usize,
+        mesh_grading: v(r.mesh_grading),
+        structural_damping: v(r.structural_damping),
+        root_offset: v(r.root_offset),
+        gravity: v(r.gravity),
+        solver: SolverSettings {
+            step: v(r.solver_step),
+            rho_inf: v(r.rho_inf),
+            newton_tolerance: v(r.newton_tolerance),
+            ..defaults.solver
+        },
+    }
+}
+
+impl RotorBlade {
+    /// The model with its parameters, before any initial state.
+    fn build(values: &Values) -> Result<Self, String> {
+        let refs = table().1;
+        let blade = BladeModel::new(config(values, &refs)).map_err(|e| e.to_string())?;
+        Ok(RotorBlade {
+            blade,
+            speed_mode_input: values.integer(refs.speed_mode) == 2,
+            spin_up: SpinUp {
+                acceleration: values.real(refs.spinup_acceleration),
+                duration: values.real(refs.spinup_duration),
+            },
+            refs,
+        })
+    }
+
+    fn inputs(&self, values: &Values) -> BladeInputs {
+        let r = &self.refs;
+        let mut loads = ExternalLoads {
+            tip_flap: values.real(r.tip_force_flap),
+            tip_lag: values.real(r.tip_force_lag),
+            ..Default::default()
+        };
+        for k in 0..STATION_COUNT {
+            let [f, l, p] = r.station_load[k];
+            loads.station_flap[k] = values.real(f);
+            loads.station_lag[k] = values.real(l);
+            loads.station_pitch[k] = values.real(p);
+        }
+        BladeInputs {
+            rotor: if self.speed_mode_input {
+                RotorSpeed::Input {
+                    omega: values.real(r.omega_input),
+                    omega_dot: values.real(r.omega_dot_input),
+                }
+            } else {
+                RotorSpeed::Schedule(self.spin_up)
+            },
+            pitch: [0.0; 3],
+            loads,
+        }
+    }
+}
+
+/// A Newton failure or a singular matrix may pass with a smaller step: the importer can retry
+/// (fmi2Discard); anything else leaves the instance unusable (fmi2Error).
+fn step_error(e: BladeError) -> StepError {
+    match e {
+        BladeError::NewtonFailure { .. } | BladeError::Singular { .. } => {
+            StepError::Discard(e.to_string())
+        }
+        _ => StepError::Error(e.to_string()),
+    }
+}
+
+impl Model for RotorBlade {
+    fn info() -> ModelInfo {
+        ModelInfo {
+            model_identifier: "RotorBlade",
+            model_name: "RotorBlade",
+            description: "Rotating elastic helicopter blade: nonlinear flap-lag-torsion-extension (Hodges-Dowell), finite elements, generalized-alpha",
+            documentation: DOCUMENTATION,
+            default_experiment: DefaultExperiment {
+                start_time: 0.0,
+                stop_time: 15.0,
+                step_size: 1e-3,
+            },
+            log_categories: &[(
+                "logSolver",
+                "Newton iterations, step halvings and tangent refreshes of each communication step",
+            )],
+        }
+    }
+
+    fn variables() -> Vec<Variable> {
+        table().0
+    }
+
+    fn new(values: &Values, start_time: f64) -> Result<Self, String> {
+        let mut model = RotorBlade::build(values)?;
+        let inputs = model.inputs(values);
+        let steady = values.integer(model.refs.initial_state) == 2;
+        if steady {
+            model.blade.initialize_steady(start_time, &inputs)
+        } else {
+            model.blade.initialize(start_time, &inputs)
+        }
+        .map_err(|e| e.to_string())?;
+        Ok(model)
+    }
+
+    fn write_outputs(&self, values: &mut Values) {
+        let o = self.blade.outputs();
+        for (vr, f) in &self.refs.scalar_outputs {
+            values.set_real(*vr, f(&o));
+        }
+        for (k, fields) in self.refs.station_outputs.iter().enumerate() {
+            for (vr, f) in fields {
+                values.set_real(*vr, f(&o.stations[k]));
+            }
+        }
+    }
+
+    fn do_step(
+        &mut self,
+        values: &Values,
+        time: f64,
+        step: f64,
+        log: &mut Logger,
+    ) -> Result<(), StepError> {
+        let inputs = self.inputs(values);
+        let report = self.blade.step(time, step, &inputs).map_err(step_error)?;
+        if log.enabled("logSolver") {
+            log.debug(
+                "logSolver",
+                &format!(
+                    "t = {time} s + {step} s: {} substeps, {} Newton iterations, {} halvings, {} tangent refreshes",
+                    report.substeps, report.newton_iterations, report.halvings, report.tangent_refreshes
+                ),
+            );
+        }
+        Ok(())
+    }
+
+    fn save(&self, w: &mut StateWriter) {
+        let inputs = self.blade.inputs();
+        match inputs.rotor {
+            RotorSpeed::Schedule(s) => {
+                w.u32(0);
+                w.f64(s.acceleration);
+                w.f64(s.duration);
+            }
+            RotorSpeed::Input { omega, omega_dot } => {
+                w.u32(1);
+                w.f64(omega);
+                w.f64(omega_dot);
+            }
+        }
+        w.f64s(&inputs.pitch);
+        let l = &inputs.loads;
+        w.f64(l.tip_flap);
+        w.f64(l.tip_lag);
+        w.f64s(&l.station_flap);
+        w.f64s(&l.station_lag);
+        w.f64s(&l.station_pitch);
+        let state = self.blade.state().to_vec();
+        w.u32(state.len() as u32);
+        w.f64s(&state);
+    }
+
+    fn load(values: &Values, r: &mut StateReader) -> Result<Self, String> {
+        let mut model = RotorBlade::build(values)?;
+        let rotor = match r.u32()? {
+            0 => RotorSpeed::Schedule(SpinUp {
+                acceleration: r.f64()?,
+                duration: r.f64()?,
+            }),
+            1 => RotorSpeed::Input {
+                omega: r.f64()?,
+                omega_dot: r.f64()?,
+            },
+            t => return Err(format!("serialized FMU state holds rotor speed mode {t}")),
+        };
+        let p = r.f64s(3)?;
+        let mut loads = ExternalLoads {
+            tip_flap: r.f64()?,
+            tip_lag: r.f64()?,
+            ..Default::default()
+        };
+        loads.station_flap.copy_from_slice(&r.f64s(STATION_COUNT)?);
+        loads.station_lag.copy_from_slice(&r.f64s(STATION_COUNT)?);
+        loads.station_pitch.copy_from_slice(&r.f64s(STATION_COUNT)?);
+        let n = r.u32()? as usize;
+        let flat = r.f64s(n)?;
+        let state =
+            BladeState::from_slice(&flat, model.blade.dof_count()).map_err(|e| e.to_string())?;
+        model.blade.set_state(state).map_err(|e| e.to_string())?;
+        model.blade.set_inputs(BladeInputs {
+            rotor,
+            pitch: [p[0], p[1], p[2]],
+            loads,
+        });
+        Ok(model)
+    }
+}
