@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RotorBlade" guid="{23e0b2d7-b12c-4e3d-1aa6-2c3623c901a0}" description="Rotating elastic helicopter blade: nonlinear flap-lag-torsion-extension (Hodges-Dowell), finite elements, generalized-alpha" generationTool="RotorBlade fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RotorBlade" guid="{09ad9e69-8d16-6119-53b4-c1b51a77bfb2}" description="Rotating elastic helicopter blade: nonlinear flap-lag-torsion-extension (Hodges-Dowell), finite elements, generalized-alpha" generationTool="RotorBlade fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RotorBlade" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -7,6 +7,9 @@
     </Unit>
     <Unit name="s">
       <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="Hz">
+      <BaseUnit s="-1"/>
     </Unit>
     <Unit name="m/s2">
       <BaseUnit m="1" s="-2"/>
@@ -65,6 +68,14 @@
       <Enumeration>
         <Item name="undeformed" value="1" description="Start undeformed and at rest relative to the hub (the seed's start-up from rest)"/>
         <Item name="steady" value="2" description="Start from the static centrifugal equilibrium at the rotor speed of the start time"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="ModeKind">
+      <Enumeration>
+        <Item name="axial" value="1" description="Mostly extension"/>
+        <Item name="lag" value="2" description="Mostly lag (chordwise) bending"/>
+        <Item name="flap" value="3" description="Mostly flap bending"/>
+        <Item name="torsion" value="4" description="Mostly torsion"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -163,631 +174,669 @@
     <ScalarVariable name="solver.newton_tolerance" valueReference="27" description="Newton tolerance as a fraction of the blade's weight m R g" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-12" max="0.5" start="1e-4"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor.omega_input" valueReference="28" description="Rotor speed when rotor.speed_mode = input" causality="input" variability="continuous">
+    <ScalarVariable name="modes.rotor_speed" valueReference="28" description="Rotor speed at which the mode[k] natural frequencies are computed (linearization about the static equilibrium)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0" max="10000" start="206"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[1].frequency" valueReference="29" description="Damped natural frequency of mode 1 at modes.rotor_speed (rotating frame)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[1].damping_ratio" valueReference="30" description="Damping ratio of mode 1 at modes.rotor_speed" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[1].kind" valueReference="31" description="Motion that dominates mode 1" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Enumeration declaredType="ModeKind"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[2].frequency" valueReference="32" description="Damped natural frequency of mode 2 at modes.rotor_speed (rotating frame)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[2].damping_ratio" valueReference="33" description="Damping ratio of mode 2 at modes.rotor_speed" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[2].kind" valueReference="34" description="Motion that dominates mode 2" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Enumeration declaredType="ModeKind"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[3].frequency" valueReference="35" description="Damped natural frequency of mode 3 at modes.rotor_speed (rotating frame)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[3].damping_ratio" valueReference="36" description="Damping ratio of mode 3 at modes.rotor_speed" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[3].kind" valueReference="37" description="Motion that dominates mode 3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Enumeration declaredType="ModeKind"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[4].frequency" valueReference="38" description="Damped natural frequency of mode 4 at modes.rotor_speed (rotating frame)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[4].damping_ratio" valueReference="39" description="Damping ratio of mode 4 at modes.rotor_speed" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[4].kind" valueReference="40" description="Motion that dominates mode 4" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Enumeration declaredType="ModeKind"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[5].frequency" valueReference="41" description="Damped natural frequency of mode 5 at modes.rotor_speed (rotating frame)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[5].damping_ratio" valueReference="42" description="Damping ratio of mode 5 at modes.rotor_speed" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[5].kind" valueReference="43" description="Motion that dominates mode 5" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Enumeration declaredType="ModeKind"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[6].frequency" valueReference="44" description="Damped natural frequency of mode 6 at modes.rotor_speed (rotating frame)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[6].damping_ratio" valueReference="45" description="Damping ratio of mode 6 at modes.rotor_speed" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="mode[6].kind" valueReference="46" description="Motion that dominates mode 6" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Enumeration declaredType="ModeKind"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor.omega_input" valueReference="47" description="Rotor speed when rotor.speed_mode = input" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor.omega_dot_input" valueReference="29" description="Rotor angular acceleration when rotor.speed_mode = input" causality="input" variability="continuous">
+    <ScalarVariable name="rotor.omega_dot_input" valueReference="48" description="Rotor angular acceleration when rotor.speed_mode = input" causality="input" variability="continuous">
       <Real unit="rad/s2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="tip.force_flap" valueReference="30" description="External tip force along the blade's flap axis (up)" causality="input" variability="continuous">
+    <ScalarVariable name="tip.force_flap" valueReference="49" description="External tip force along the blade's flap axis (up)" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="tip.force_lag" valueReference="31" description="External tip force along the blade's lag axis (toward the leading edge)" causality="input" variability="continuous">
+    <ScalarVariable name="tip.force_lag" valueReference="50" description="External tip force along the blade's lag axis (toward the leading edge)" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].load_flap" valueReference="32" description="External flap load per unit length at x/R = 0.0 (interpolated linearly between stations)" causality="input" variability="continuous">
+    <ScalarVariable name="station[1].load_flap" valueReference="51" description="External flap load per unit length at x/R = 0.0 (interpolated linearly between stations)" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].load_lag" valueReference="33" description="External lag load per unit length at x/R = 0.0" causality="input" variability="continuous">
+    <ScalarVariable name="station[1].load_lag" valueReference="52" description="External lag load per unit length at x/R = 0.0" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].load_pitch" valueReference="34" description="External pitching moment per unit length about the elastic axis at x/R = 0.0" causality="input" variability="continuous">
+    <ScalarVariable name="station[1].load_pitch" valueReference="53" description="External pitching moment per unit length about the elastic axis at x/R = 0.0" causality="input" variability="continuous">
       <Real unit="N.m/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].load_flap" valueReference="35" description="External flap load per unit length at x/R = 0.1 (interpolated linearly between stations)" causality="input" variability="continuous">
+    <ScalarVariable name="station[2].load_flap" valueReference="54" description="External flap load per unit length at x/R = 0.1 (interpolated linearly between stations)" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].load_lag" valueReference="36" description="External lag load per unit length at x/R = 0.1" causality="input" variability="continuous">
+    <ScalarVariable name="station[2].load_lag" valueReference="55" description="External lag load per unit length at x/R = 0.1" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].load_pitch" valueReference="37" description="External pitching moment per unit length about the elastic axis at x/R = 0.1" causality="input" variability="continuous">
+    <ScalarVariable name="station[2].load_pitch" valueReference="56" description="External pitching moment per unit length about the elastic axis at x/R = 0.1" causality="input" variability="continuous">
       <Real unit="N.m/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].load_flap" valueReference="38" description="External flap load per unit length at x/R = 0.2 (interpolated linearly between stations)" causality="input" variability="continuous">
+    <ScalarVariable name="station[3].load_flap" valueReference="57" description="External flap load per unit length at x/R = 0.2 (interpolated linearly between stations)" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].load_lag" valueReference="39" description="External lag load per unit length at x/R = 0.2" causality="input" variability="continuous">
+    <ScalarVariable name="station[3].load_lag" valueReference="58" description="External lag load per unit length at x/R = 0.2" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].load_pitch" valueReference="40" description="External pitching moment per unit length about the elastic axis at x/R = 0.2" causality="input" variability="continuous">
+    <ScalarVariable name="station[3].load_pitch" valueReference="59" description="External pitching moment per unit length about the elastic axis at x/R = 0.2" causality="input" variability="continuous">
       <Real unit="N.m/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].load_flap" valueReference="41" description="External flap load per unit length at x/R = 0.3 (interpolated linearly between stations)" causality="input" variability="continuous">
+    <ScalarVariable name="station[4].load_flap" valueReference="60" description="External flap load per unit length at x/R = 0.3 (interpolated linearly between stations)" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].load_lag" valueReference="42" description="External lag load per unit length at x/R = 0.3" causality="input" variability="continuous">
+    <ScalarVariable name="station[4].load_lag" valueReference="61" description="External lag load per unit length at x/R = 0.3" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].load_pitch" valueReference="43" description="External pitching moment per unit length about the elastic axis at x/R = 0.3" causality="input" variability="continuous">
+    <ScalarVariable name="station[4].load_pitch" valueReference="62" description="External pitching moment per unit length about the elastic axis at x/R = 0.3" causality="input" variability="continuous">
       <Real unit="N.m/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].load_flap" valueReference="44" description="External flap load per unit length at x/R = 0.4 (interpolated linearly between stations)" causality="input" variability="continuous">
+    <ScalarVariable name="station[5].load_flap" valueReference="63" description="External flap load per unit length at x/R = 0.4 (interpolated linearly between stations)" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].load_lag" valueReference="45" description="External lag load per unit length at x/R = 0.4" causality="input" variability="continuous">
+    <ScalarVariable name="station[5].load_lag" valueReference="64" description="External lag load per unit length at x/R = 0.4" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].load_pitch" valueReference="46" description="External pitching moment per unit length about the elastic axis at x/R = 0.4" causality="input" variability="continuous">
+    <ScalarVariable name="station[5].load_pitch" valueReference="65" description="External pitching moment per unit length about the elastic axis at x/R = 0.4" causality="input" variability="continuous">
       <Real unit="N.m/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].load_flap" valueReference="47" description="External flap load per unit length at x/R = 0.5 (interpolated linearly between stations)" causality="input" variability="continuous">
+    <ScalarVariable name="station[6].load_flap" valueReference="66" description="External flap load per unit length at x/R = 0.5 (interpolated linearly between stations)" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].load_lag" valueReference="48" description="External lag load per unit length at x/R = 0.5" causality="input" variability="continuous">
+    <ScalarVariable name="station[6].load_lag" valueReference="67" description="External lag load per unit length at x/R = 0.5" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].load_pitch" valueReference="49" description="External pitching moment per unit length about the elastic axis at x/R = 0.5" causality="input" variability="continuous">
+    <ScalarVariable name="station[6].load_pitch" valueReference="68" description="External pitching moment per unit length about the elastic axis at x/R = 0.5" causality="input" variability="continuous">
       <Real unit="N.m/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].load_flap" valueReference="50" description="External flap load per unit length at x/R = 0.6 (interpolated linearly between stations)" causality="input" variability="continuous">
+    <ScalarVariable name="station[7].load_flap" valueReference="69" description="External flap load per unit length at x/R = 0.6 (interpolated linearly between stations)" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].load_lag" valueReference="51" description="External lag load per unit length at x/R = 0.6" causality="input" variability="continuous">
+    <ScalarVariable name="station[7].load_lag" valueReference="70" description="External lag load per unit length at x/R = 0.6" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].load_pitch" valueReference="52" description="External pitching moment per unit length about the elastic axis at x/R = 0.6" causality="input" variability="continuous">
+    <ScalarVariable name="station[7].load_pitch" valueReference="71" description="External pitching moment per unit length about the elastic axis at x/R = 0.6" causality="input" variability="continuous">
       <Real unit="N.m/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].load_flap" valueReference="53" description="External flap load per unit length at x/R = 0.7 (interpolated linearly between stations)" causality="input" variability="continuous">
+    <ScalarVariable name="station[8].load_flap" valueReference="72" description="External flap load per unit length at x/R = 0.7 (interpolated linearly between stations)" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].load_lag" valueReference="54" description="External lag load per unit length at x/R = 0.7" causality="input" variability="continuous">
+    <ScalarVariable name="station[8].load_lag" valueReference="73" description="External lag load per unit length at x/R = 0.7" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].load_pitch" valueReference="55" description="External pitching moment per unit length about the elastic axis at x/R = 0.7" causality="input" variability="continuous">
+    <ScalarVariable name="station[8].load_pitch" valueReference="74" description="External pitching moment per unit length about the elastic axis at x/R = 0.7" causality="input" variability="continuous">
       <Real unit="N.m/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].load_flap" valueReference="56" description="External flap load per unit length at x/R = 0.8 (interpolated linearly between stations)" causality="input" variability="continuous">
+    <ScalarVariable name="station[9].load_flap" valueReference="75" description="External flap load per unit length at x/R = 0.8 (interpolated linearly between stations)" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].load_lag" valueReference="57" description="External lag load per unit length at x/R = 0.8" causality="input" variability="continuous">
+    <ScalarVariable name="station[9].load_lag" valueReference="76" description="External lag load per unit length at x/R = 0.8" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].load_pitch" valueReference="58" description="External pitching moment per unit length about the elastic axis at x/R = 0.8" causality="input" variability="continuous">
+    <ScalarVariable name="station[9].load_pitch" valueReference="77" description="External pitching moment per unit length about the elastic axis at x/R = 0.8" causality="input" variability="continuous">
       <Real unit="N.m/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].load_flap" valueReference="59" description="External flap load per unit length at x/R = 0.9 (interpolated linearly between stations)" causality="input" variability="continuous">
+    <ScalarVariable name="station[10].load_flap" valueReference="78" description="External flap load per unit length at x/R = 0.9 (interpolated linearly between stations)" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].load_lag" valueReference="60" description="External lag load per unit length at x/R = 0.9" causality="input" variability="continuous">
+    <ScalarVariable name="station[10].load_lag" valueReference="79" description="External lag load per unit length at x/R = 0.9" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].load_pitch" valueReference="61" description="External pitching moment per unit length about the elastic axis at x/R = 0.9" causality="input" variability="continuous">
+    <ScalarVariable name="station[10].load_pitch" valueReference="80" description="External pitching moment per unit length about the elastic axis at x/R = 0.9" causality="input" variability="continuous">
       <Real unit="N.m/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].load_flap" valueReference="62" description="External flap load per unit length at x/R = 1.0 (interpolated linearly between stations)" causality="input" variability="continuous">
+    <ScalarVariable name="station[11].load_flap" valueReference="81" description="External flap load per unit length at x/R = 1.0 (interpolated linearly between stations)" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].load_lag" valueReference="63" description="External lag load per unit length at x/R = 1.0" causality="input" variability="continuous">
+    <ScalarVariable name="station[11].load_lag" valueReference="82" description="External lag load per unit length at x/R = 1.0" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].load_pitch" valueReference="64" description="External pitching moment per unit length about the elastic axis at x/R = 1.0" causality="input" variability="continuous">
+    <ScalarVariable name="station[11].load_pitch" valueReference="83" description="External pitching moment per unit length about the elastic axis at x/R = 1.0" causality="input" variability="continuous">
       <Real unit="N.m/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor.omega" valueReference="65" description="Rotor speed Omega" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rotor.omega" valueReference="84" description="Rotor speed Omega" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor.azimuth" valueReference="66" description="Rotor azimuth psi (not wrapped)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rotor.azimuth" valueReference="85" description="Rotor azimuth psi (not wrapped)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="tip.axial" valueReference="67" description="Elastic axial displacement u of the tip" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip.axial" valueReference="86" description="Elastic axial displacement u of the tip" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tip.lag" valueReference="68" description="Lag deflection v of the tip" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip.lag" valueReference="87" description="Lag deflection v of the tip" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tip.flap" valueReference="69" description="Flap deflection w of the tip" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip.flap" valueReference="88" description="Flap deflection w of the tip" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tip.twist" valueReference="70" description="Elastic twist phi of the tip" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip.twist" valueReference="89" description="Elastic twist phi of the tip" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="root.tension" valueReference="71" description="Tension at the root, from equilibrium of the whole blade" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root.tension" valueReference="90" description="Tension at the root, from equilibrium of the whole blade" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="root.lag_shear" valueReference="72" description="Lag shear force at the root" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root.lag_shear" valueReference="91" description="Lag shear force at the root" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="root.flap_shear" valueReference="73" description="Flap shear force at the root" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root.flap_shear" valueReference="92" description="Flap shear force at the root" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="root.torque" valueReference="74" description="Torque about the elastic axis at the root" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root.torque" valueReference="93" description="Torque about the elastic axis at the root" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="root.flap_moment" valueReference="75" description="Flap bending moment at the root" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root.flap_moment" valueReference="94" description="Flap bending moment at the root" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="root.lag_moment" valueReference="76" description="Lag bending moment at the root" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root.lag_moment" valueReference="95" description="Lag bending moment at the root" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="hub.force_x" valueReference="77" description="Force of the blade on the hub, hub X (aft)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hub.force_x" valueReference="96" description="Force of the blade on the hub, hub X (aft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="hub.force_y" valueReference="78" description="Force of the blade on the hub, hub Y (starboard)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hub.force_y" valueReference="97" description="Force of the blade on the hub, hub Y (starboard)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="hub.force_z" valueReference="79" description="Force of the blade on the hub, hub Z (up)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hub.force_z" valueReference="98" description="Force of the blade on the hub, hub Z (up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="hub.moment_x" valueReference="80" description="Moment of the blade on the hub about its centre, hub X" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hub.moment_x" valueReference="99" description="Moment of the blade on the hub about its centre, hub X" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="hub.moment_y" valueReference="81" description="Moment of the blade on the hub about its centre, hub Y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hub.moment_y" valueReference="100" description="Moment of the blade on the hub about its centre, hub Y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="hub.moment_z" valueReference="82" description="Moment of the blade on the hub about its centre, hub Z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hub.moment_z" valueReference="101" description="Moment of the blade on the hub about its centre, hub Z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.kinetic" valueReference="83" description="Kinetic energy of the blade's absolute motion" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.kinetic" valueReference="102" description="Kinetic energy of the blade's absolute motion" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.strain" valueReference="84" description="Strain energy of the blade" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.strain" valueReference="103" description="Strain energy of the blade" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.rotating_frame" valueReference="85" description="Energy in the rotating frame T2 - T0 + U (conserved at constant speed without damping or loads)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.rotating_frame" valueReference="104" description="Energy in the rotating frame T2 - T0 + U (conserved at constant speed without damping or loads)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].flap" valueReference="86" description="Flap deflection w at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].flap" valueReference="105" description="Flap deflection w at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].lag" valueReference="87" description="Lag deflection v at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].lag" valueReference="106" description="Lag deflection v at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].twist" valueReference="88" description="Elastic twist phi at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].twist" valueReference="107" description="Elastic twist phi at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].flap_moment" valueReference="89" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].flap_moment" valueReference="108" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].lag_moment" valueReference="90" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].lag_moment" valueReference="109" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].flap_shear" valueReference="91" description="Flap shear force at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].flap_shear" valueReference="110" description="Flap shear force at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].lag_shear" valueReference="92" description="Lag shear force at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].lag_shear" valueReference="111" description="Lag shear force at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].torque" valueReference="93" description="Torque about the elastic axis at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].torque" valueReference="112" description="Torque about the elastic axis at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].tension" valueReference="94" description="Tension at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].tension" valueReference="113" description="Tension at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].flap_moment_nd" valueReference="95" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].flap_moment_nd" valueReference="114" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].flap_shear_nd" valueReference="96" description="Flap shear / (m Omega^2 R) at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].flap_shear_nd" valueReference="115" description="Flap shear / (m Omega^2 R) at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].lag_moment_nd" valueReference="97" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].lag_moment_nd" valueReference="116" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].lag_shear_nd" valueReference="98" description="Lag shear / (m Omega^2 R) at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].lag_shear_nd" valueReference="117" description="Lag shear / (m Omega^2 R) at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].flap" valueReference="99" description="Flap deflection w at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].flap" valueReference="118" description="Flap deflection w at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].lag" valueReference="100" description="Lag deflection v at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].lag" valueReference="119" description="Lag deflection v at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].twist" valueReference="101" description="Elastic twist phi at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].twist" valueReference="120" description="Elastic twist phi at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].flap_moment" valueReference="102" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].flap_moment" valueReference="121" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].lag_moment" valueReference="103" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].lag_moment" valueReference="122" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].flap_shear" valueReference="104" description="Flap shear force at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].flap_shear" valueReference="123" description="Flap shear force at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].lag_shear" valueReference="105" description="Lag shear force at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].lag_shear" valueReference="124" description="Lag shear force at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].torque" valueReference="106" description="Torque about the elastic axis at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].torque" valueReference="125" description="Torque about the elastic axis at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].tension" valueReference="107" description="Tension at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].tension" valueReference="126" description="Tension at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].flap_moment_nd" valueReference="108" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].flap_moment_nd" valueReference="127" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].flap_shear_nd" valueReference="109" description="Flap shear / (m Omega^2 R) at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].flap_shear_nd" valueReference="128" description="Flap shear / (m Omega^2 R) at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].lag_moment_nd" valueReference="110" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].lag_moment_nd" valueReference="129" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].lag_shear_nd" valueReference="111" description="Lag shear / (m Omega^2 R) at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].lag_shear_nd" valueReference="130" description="Lag shear / (m Omega^2 R) at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].flap" valueReference="112" description="Flap deflection w at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].flap" valueReference="131" description="Flap deflection w at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].lag" valueReference="113" description="Lag deflection v at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].lag" valueReference="132" description="Lag deflection v at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].twist" valueReference="114" description="Elastic twist phi at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].twist" valueReference="133" description="Elastic twist phi at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].flap_moment" valueReference="115" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].flap_moment" valueReference="134" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].lag_moment" valueReference="116" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].lag_moment" valueReference="135" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].flap_shear" valueReference="117" description="Flap shear force at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].flap_shear" valueReference="136" description="Flap shear force at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].lag_shear" valueReference="118" description="Lag shear force at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].lag_shear" valueReference="137" description="Lag shear force at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].torque" valueReference="119" description="Torque about the elastic axis at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].torque" valueReference="138" description="Torque about the elastic axis at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].tension" valueReference="120" description="Tension at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].tension" valueReference="139" description="Tension at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].flap_moment_nd" valueReference="121" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].flap_moment_nd" valueReference="140" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].flap_shear_nd" valueReference="122" description="Flap shear / (m Omega^2 R) at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].flap_shear_nd" valueReference="141" description="Flap shear / (m Omega^2 R) at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].lag_moment_nd" valueReference="123" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].lag_moment_nd" valueReference="142" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].lag_shear_nd" valueReference="124" description="Lag shear / (m Omega^2 R) at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].lag_shear_nd" valueReference="143" description="Lag shear / (m Omega^2 R) at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].flap" valueReference="125" description="Flap deflection w at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].flap" valueReference="144" description="Flap deflection w at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].lag" valueReference="126" description="Lag deflection v at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].lag" valueReference="145" description="Lag deflection v at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].twist" valueReference="127" description="Elastic twist phi at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].twist" valueReference="146" description="Elastic twist phi at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].flap_moment" valueReference="128" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].flap_moment" valueReference="147" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].lag_moment" valueReference="129" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].lag_moment" valueReference="148" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].flap_shear" valueReference="130" description="Flap shear force at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].flap_shear" valueReference="149" description="Flap shear force at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].lag_shear" valueReference="131" description="Lag shear force at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].lag_shear" valueReference="150" description="Lag shear force at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].torque" valueReference="132" description="Torque about the elastic axis at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].torque" valueReference="151" description="Torque about the elastic axis at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].tension" valueReference="133" description="Tension at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].tension" valueReference="152" description="Tension at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].flap_moment_nd" valueReference="134" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].flap_moment_nd" valueReference="153" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].flap_shear_nd" valueReference="135" description="Flap shear / (m Omega^2 R) at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].flap_shear_nd" valueReference="154" description="Flap shear / (m Omega^2 R) at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].lag_moment_nd" valueReference="136" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].lag_moment_nd" valueReference="155" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].lag_shear_nd" valueReference="137" description="Lag shear / (m Omega^2 R) at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].lag_shear_nd" valueReference="156" description="Lag shear / (m Omega^2 R) at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].flap" valueReference="138" description="Flap deflection w at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].flap" valueReference="157" description="Flap deflection w at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].lag" valueReference="139" description="Lag deflection v at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].lag" valueReference="158" description="Lag deflection v at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].twist" valueReference="140" description="Elastic twist phi at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].twist" valueReference="159" description="Elastic twist phi at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].flap_moment" valueReference="141" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].flap_moment" valueReference="160" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].lag_moment" valueReference="142" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].lag_moment" valueReference="161" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].flap_shear" valueReference="143" description="Flap shear force at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].flap_shear" valueReference="162" description="Flap shear force at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].lag_shear" valueReference="144" description="Lag shear force at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].lag_shear" valueReference="163" description="Lag shear force at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].torque" valueReference="145" description="Torque about the elastic axis at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].torque" valueReference="164" description="Torque about the elastic axis at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].tension" valueReference="146" description="Tension at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].tension" valueReference="165" description="Tension at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].flap_moment_nd" valueReference="147" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].flap_moment_nd" valueReference="166" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].flap_shear_nd" valueReference="148" description="Flap shear / (m Omega^2 R) at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].flap_shear_nd" valueReference="167" description="Flap shear / (m Omega^2 R) at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].lag_moment_nd" valueReference="149" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].lag_moment_nd" valueReference="168" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].lag_shear_nd" valueReference="150" description="Lag shear / (m Omega^2 R) at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].lag_shear_nd" valueReference="169" description="Lag shear / (m Omega^2 R) at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].flap" valueReference="151" description="Flap deflection w at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].flap" valueReference="170" description="Flap deflection w at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].lag" valueReference="152" description="Lag deflection v at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].lag" valueReference="171" description="Lag deflection v at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].twist" valueReference="153" description="Elastic twist phi at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].twist" valueReference="172" description="Elastic twist phi at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].flap_moment" valueReference="154" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].flap_moment" valueReference="173" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].lag_moment" valueReference="155" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].lag_moment" valueReference="174" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].flap_shear" valueReference="156" description="Flap shear force at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].flap_shear" valueReference="175" description="Flap shear force at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].lag_shear" valueReference="157" description="Lag shear force at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].lag_shear" valueReference="176" description="Lag shear force at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].torque" valueReference="158" description="Torque about the elastic axis at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].torque" valueReference="177" description="Torque about the elastic axis at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].tension" valueReference="159" description="Tension at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].tension" valueReference="178" description="Tension at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].flap_moment_nd" valueReference="160" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].flap_moment_nd" valueReference="179" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].flap_shear_nd" valueReference="161" description="Flap shear / (m Omega^2 R) at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].flap_shear_nd" valueReference="180" description="Flap shear / (m Omega^2 R) at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].lag_moment_nd" valueReference="162" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].lag_moment_nd" valueReference="181" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].lag_shear_nd" valueReference="163" description="Lag shear / (m Omega^2 R) at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].lag_shear_nd" valueReference="182" description="Lag shear / (m Omega^2 R) at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].flap" valueReference="164" description="Flap deflection w at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].flap" valueReference="183" description="Flap deflection w at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].lag" valueReference="165" description="Lag deflection v at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].lag" valueReference="184" description="Lag deflection v at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].twist" valueReference="166" description="Elastic twist phi at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].twist" valueReference="185" description="Elastic twist phi at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].flap_moment" valueReference="167" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].flap_moment" valueReference="186" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].lag_moment" valueReference="168" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].lag_moment" valueReference="187" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].flap_shear" valueReference="169" description="Flap shear force at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].flap_shear" valueReference="188" description="Flap shear force at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].lag_shear" valueReference="170" description="Lag shear force at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].lag_shear" valueReference="189" description="Lag shear force at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].torque" valueReference="171" description="Torque about the elastic axis at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].torque" valueReference="190" description="Torque about the elastic axis at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].tension" valueReference="172" description="Tension at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].tension" valueReference="191" description="Tension at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].flap_moment_nd" valueReference="173" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].flap_moment_nd" valueReference="192" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].flap_shear_nd" valueReference="174" description="Flap shear / (m Omega^2 R) at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].flap_shear_nd" valueReference="193" description="Flap shear / (m Omega^2 R) at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].lag_moment_nd" valueReference="175" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].lag_moment_nd" valueReference="194" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].lag_shear_nd" valueReference="176" description="Lag shear / (m Omega^2 R) at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].lag_shear_nd" valueReference="195" description="Lag shear / (m Omega^2 R) at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].flap" valueReference="177" description="Flap deflection w at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].flap" valueReference="196" description="Flap deflection w at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].lag" valueReference="178" description="Lag deflection v at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].lag" valueReference="197" description="Lag deflection v at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].twist" valueReference="179" description="Elastic twist phi at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].twist" valueReference="198" description="Elastic twist phi at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].flap_moment" valueReference="180" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].flap_moment" valueReference="199" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].lag_moment" valueReference="181" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].lag_moment" valueReference="200" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].flap_shear" valueReference="182" description="Flap shear force at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].flap_shear" valueReference="201" description="Flap shear force at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].lag_shear" valueReference="183" description="Lag shear force at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].lag_shear" valueReference="202" description="Lag shear force at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].torque" valueReference="184" description="Torque about the elastic axis at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].torque" valueReference="203" description="Torque about the elastic axis at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].tension" valueReference="185" description="Tension at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].tension" valueReference="204" description="Tension at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].flap_moment_nd" valueReference="186" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].flap_moment_nd" valueReference="205" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].flap_shear_nd" valueReference="187" description="Flap shear / (m Omega^2 R) at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].flap_shear_nd" valueReference="206" description="Flap shear / (m Omega^2 R) at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].lag_moment_nd" valueReference="188" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].lag_moment_nd" valueReference="207" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].lag_shear_nd" valueReference="189" description="Lag shear / (m Omega^2 R) at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].lag_shear_nd" valueReference="208" description="Lag shear / (m Omega^2 R) at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].flap" valueReference="190" description="Flap deflection w at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].flap" valueReference="209" description="Flap deflection w at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].lag" valueReference="191" description="Lag deflection v at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].lag" valueReference="210" description="Lag deflection v at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].twist" valueReference="192" description="Elastic twist phi at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].twist" valueReference="211" description="Elastic twist phi at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].flap_moment" valueReference="193" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].flap_moment" valueReference="212" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].lag_moment" valueReference="194" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].lag_moment" valueReference="213" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].flap_shear" valueReference="195" description="Flap shear force at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].flap_shear" valueReference="214" description="Flap shear force at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].lag_shear" valueReference="196" description="Lag shear force at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].lag_shear" valueReference="215" description="Lag shear force at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].torque" valueReference="197" description="Torque about the elastic axis at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].torque" valueReference="216" description="Torque about the elastic axis at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].tension" valueReference="198" description="Tension at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].tension" valueReference="217" description="Tension at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].flap_moment_nd" valueReference="199" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].flap_moment_nd" valueReference="218" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].flap_shear_nd" valueReference="200" description="Flap shear / (m Omega^2 R) at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].flap_shear_nd" valueReference="219" description="Flap shear / (m Omega^2 R) at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].lag_moment_nd" valueReference="201" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].lag_moment_nd" valueReference="220" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].lag_shear_nd" valueReference="202" description="Lag shear / (m Omega^2 R) at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].lag_shear_nd" valueReference="221" description="Lag shear / (m Omega^2 R) at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].flap" valueReference="203" description="Flap deflection w at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].flap" valueReference="222" description="Flap deflection w at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].lag" valueReference="204" description="Lag deflection v at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].lag" valueReference="223" description="Lag deflection v at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].twist" valueReference="205" description="Elastic twist phi at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].twist" valueReference="224" description="Elastic twist phi at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].flap_moment" valueReference="206" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].flap_moment" valueReference="225" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].lag_moment" valueReference="207" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].lag_moment" valueReference="226" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].flap_shear" valueReference="208" description="Flap shear force at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].flap_shear" valueReference="227" description="Flap shear force at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].lag_shear" valueReference="209" description="Lag shear force at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].lag_shear" valueReference="228" description="Lag shear force at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].torque" valueReference="210" description="Torque about the elastic axis at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].torque" valueReference="229" description="Torque about the elastic axis at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].tension" valueReference="211" description="Tension at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].tension" valueReference="230" description="Tension at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].flap_moment_nd" valueReference="212" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].flap_moment_nd" valueReference="231" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].flap_shear_nd" valueReference="213" description="Flap shear / (m Omega^2 R) at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].flap_shear_nd" valueReference="232" description="Flap shear / (m Omega^2 R) at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].lag_moment_nd" valueReference="214" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].lag_moment_nd" valueReference="233" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].lag_shear_nd" valueReference="215" description="Lag shear / (m Omega^2 R) at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].lag_shear_nd" valueReference="234" description="Lag shear / (m Omega^2 R) at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].flap" valueReference="216" description="Flap deflection w at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].flap" valueReference="235" description="Flap deflection w at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].lag" valueReference="217" description="Lag deflection v at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].lag" valueReference="236" description="Lag deflection v at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].twist" valueReference="218" description="Elastic twist phi at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].twist" valueReference="237" description="Elastic twist phi at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].flap_moment" valueReference="219" description="Flap bending moment, from equilibrium of the part outboard at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].flap_moment" valueReference="238" description="Flap bending moment, from equilibrium of the part outboard at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].lag_moment" valueReference="220" description="Lag bending moment, from equilibrium of the part outboard at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].lag_moment" valueReference="239" description="Lag bending moment, from equilibrium of the part outboard at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].flap_shear" valueReference="221" description="Flap shear force at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].flap_shear" valueReference="240" description="Flap shear force at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].lag_shear" valueReference="222" description="Lag shear force at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].lag_shear" valueReference="241" description="Lag shear force at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].torque" valueReference="223" description="Torque about the elastic axis at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].torque" valueReference="242" description="Torque about the elastic axis at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].tension" valueReference="224" description="Tension at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].tension" valueReference="243" description="Tension at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].flap_moment_nd" valueReference="225" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].flap_moment_nd" valueReference="244" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].flap_shear_nd" valueReference="226" description="Flap shear / (m Omega^2 R) at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].flap_shear_nd" valueReference="245" description="Flap shear / (m Omega^2 R) at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].lag_moment_nd" valueReference="227" description="Lag bending moment / (m Omega^2 R^2) at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].lag_moment_nd" valueReference="246" description="Lag bending moment / (m Omega^2 R^2) at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].lag_shear_nd" valueReference="228" description="Lag shear / (m Omega^2 R) at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].lag_shear_nd" valueReference="247" description="Lag shear / (m Omega^2 R) at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="66" dependencies="" dependenciesKind=""/>
-      <Unknown index="67" dependencies="" dependenciesKind=""/>
-      <Unknown index="68" dependencies="" dependenciesKind=""/>
-      <Unknown index="69" dependencies="" dependenciesKind=""/>
-      <Unknown index="70" dependencies="" dependenciesKind=""/>
-      <Unknown index="71" dependencies="" dependenciesKind=""/>
-      <Unknown index="72" dependencies="" dependenciesKind=""/>
-      <Unknown index="73" dependencies="" dependenciesKind=""/>
-      <Unknown index="74" dependencies="" dependenciesKind=""/>
-      <Unknown index="75" dependencies="" dependenciesKind=""/>
-      <Unknown index="76" dependencies="" dependenciesKind=""/>
-      <Unknown index="77" dependencies="" dependenciesKind=""/>
-      <Unknown index="78" dependencies="" dependenciesKind=""/>
-      <Unknown index="79" dependencies="" dependenciesKind=""/>
-      <Unknown index="80" dependencies="" dependenciesKind=""/>
-      <Unknown index="81" dependencies="" dependenciesKind=""/>
-      <Unknown index="82" dependencies="" dependenciesKind=""/>
-      <Unknown index="83" dependencies="" dependenciesKind=""/>
-      <Unknown index="84" dependencies="" dependenciesKind=""/>
       <Unknown index="85" dependencies="" dependenciesKind=""/>
       <Unknown index="86" dependencies="" dependenciesKind=""/>
       <Unknown index="87" dependencies="" dependenciesKind=""/>
@@ -933,27 +982,45 @@
       <Unknown index="227" dependencies="" dependenciesKind=""/>
       <Unknown index="228" dependencies="" dependenciesKind=""/>
       <Unknown index="229" dependencies="" dependenciesKind=""/>
+      <Unknown index="230" dependencies="" dependenciesKind=""/>
+      <Unknown index="231" dependencies="" dependenciesKind=""/>
+      <Unknown index="232" dependencies="" dependenciesKind=""/>
+      <Unknown index="233" dependencies="" dependenciesKind=""/>
+      <Unknown index="234" dependencies="" dependenciesKind=""/>
+      <Unknown index="235" dependencies="" dependenciesKind=""/>
+      <Unknown index="236" dependencies="" dependenciesKind=""/>
+      <Unknown index="237" dependencies="" dependenciesKind=""/>
+      <Unknown index="238" dependencies="" dependenciesKind=""/>
+      <Unknown index="239" dependencies="" dependenciesKind=""/>
+      <Unknown index="240" dependencies="" dependenciesKind=""/>
+      <Unknown index="241" dependencies="" dependenciesKind=""/>
+      <Unknown index="242" dependencies="" dependenciesKind=""/>
+      <Unknown index="243" dependencies="" dependenciesKind=""/>
+      <Unknown index="244" dependencies="" dependenciesKind=""/>
+      <Unknown index="245" dependencies="" dependenciesKind=""/>
+      <Unknown index="246" dependencies="" dependenciesKind=""/>
+      <Unknown index="247" dependencies="" dependenciesKind=""/>
+      <Unknown index="248" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="66"/>
-      <Unknown index="67"/>
-      <Unknown index="68"/>
-      <Unknown index="69"/>
-      <Unknown index="70"/>
-      <Unknown index="71"/>
-      <Unknown index="72"/>
-      <Unknown index="73"/>
-      <Unknown index="74"/>
-      <Unknown index="75"/>
-      <Unknown index="76"/>
-      <Unknown index="77"/>
-      <Unknown index="78"/>
-      <Unknown index="79"/>
-      <Unknown index="80"/>
-      <Unknown index="81"/>
-      <Unknown index="82"/>
-      <Unknown index="83"/>
-      <Unknown index="84"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
       <Unknown index="85"/>
       <Unknown index="86"/>
       <Unknown index="87"/>
@@ -1099,6 +1166,25 @@
       <Unknown index="227"/>
       <Unknown index="228"/>
       <Unknown index="229"/>
+      <Unknown index="230"/>
+      <Unknown index="231"/>
+      <Unknown index="232"/>
+      <Unknown index="233"/>
+      <Unknown index="234"/>
+      <Unknown index="235"/>
+      <Unknown index="236"/>
+      <Unknown index="237"/>
+      <Unknown index="238"/>
+      <Unknown index="239"/>
+      <Unknown index="240"/>
+      <Unknown index="241"/>
+      <Unknown index="242"/>
+      <Unknown index="243"/>
+      <Unknown index="244"/>
+      <Unknown index="245"/>
+      <Unknown index="246"/>
+      <Unknown index="247"/>
+      <Unknown index="248"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

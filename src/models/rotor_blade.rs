@@ -9,6 +9,7 @@ use crate::blade::{
     BladeConfig, BladeError, BladeInputs, BladeModel, BladeOutputs, BladeState, ExternalLoads,
     RotorSpeed, STATION_COUNT, SectionProperties, SolverSettings, SpinUp,
 };
+use crate::blade::{Mode, ModeKind};
 use crate::fmi::logging::Logger;
 use crate::fmi::model::{DefaultExperiment, Model, ModelInfo, StepError, Values};
 use crate::fmi::serialization::{StateReader, StateWriter};
@@ -43,6 +44,20 @@ pub const INITIAL_STATE: EnumType = EnumType {
         ),
     ],
 };
+
+/// `mode[k].kind`.
+pub const MODE_KIND: EnumType = EnumType {
+    name: "ModeKind",
+    items: &[
+        ("axial", "Mostly extension"),
+        ("lag", "Mostly lag (chordwise) bending"),
+        ("flap", "Mostly flap bending"),
+        ("torsion", "Mostly torsion"),
+    ],
+};
+
+/// How many modes the FMU reports.
+pub const MODE_COUNT: usize = 6;
 
 /// Reads one output from the blade's outputs.
 type ScalarOutput = fn(&BladeOutputs) -> f64;
@@ -81,6 +96,9 @@ pub struct Refs {
     solver_step: u32,
     rho_inf: u32,
     newton_tolerance: u32,
+    modes_rotor_speed: u32,
+    /// `mode[k].frequency`, `.damping_ratio`, `.kind` (calculated parameters).
+    modes: [[u32; 3]; MODE_COUNT],
     // inputs
     omega_input: u32,
     omega_dot_input: u32,
@@ -339,6 +357,35 @@ pub fn table() -> (Vec<Variable>, Refs) {
         )
         .range(Some(1e-12), Some(0.5)),
     );
+    r.modes_rotor_speed = b.add(
+        real_param("modes.rotor_speed", "rad/s", 206.0, pos, "Rotor speed at which the mode[k] natural frequencies are computed (linearization about the static equilibrium)")
+            .range(pos, Some(1e4)),
+    );
+    for k in 0..MODE_COUNT {
+        let n = k + 1;
+        r.modes[k] = [
+            b.add(Variable::real(
+                format!("mode[{n}].frequency"),
+                Kind::CalculatedParameter,
+                "Hz",
+                &format!(
+                    "Damped natural frequency of mode {n} at modes.rotor_speed (rotating frame)"
+                ),
+            )),
+            b.add(Variable::real(
+                format!("mode[{n}].damping_ratio"),
+                Kind::CalculatedParameter,
+                "",
+                &format!("Damping ratio of mode {n} at modes.rotor_speed"),
+            )),
+            b.add(Variable::enumeration(
+                format!("mode[{n}].kind"),
+                Kind::CalculatedParameter,
+                &MODE_KIND,
+                &format!("Motion that dominates mode {n}"),
+            )),
+        ];
+    }
 
     r.omega_input = b.add(
         Variable::real(
@@ -574,6 +621,8 @@ lag and torsion relations, statics, energy conservation, convergence order).</p>
 #[derive(Clone, Debug)]
 pub struct RotorBlade {
     blade: BladeModel,
+    /// The lowest modes at `modes.rotor_speed`.
+    modes: Vec<Mode>,
     refs: Refs,
     speed_mode_input: bool,
     spin_up: SpinUp,
@@ -620,8 +669,13 @@ impl RotorBlade {
     fn build(values: &Values) -> Result<Self, String> {
         let refs = table().1;
         let blade = BladeModel::new(config(values, &refs)).map_err(|e| e.to_string())?;
+        let omega = values.real(refs.modes_rotor_speed);
+        let modes = blade.modes(omega, MODE_COUNT).map_err(|e| {
+            format!("the modes at modes.rotor_speed = {omega} rad/s could not be computed: {e}")
+        })?;
         Ok(RotorBlade {
             blade,
+            modes,
             speed_mode_input: values.integer(refs.speed_mode) == 2,
             spin_up: SpinUp {
                 acceleration: values.real(refs.spinup_acceleration),
@@ -657,6 +711,17 @@ impl RotorBlade {
             loads,
         }
     }
+}
+
+/// The `ModeKind` enumeration value of a mode.
+fn kind_value(kind: ModeKind) -> i32 {
+    let name = match kind {
+        ModeKind::Axial => "axial",
+        ModeKind::Lag => "lag",
+        ModeKind::Flap => "flap",
+        ModeKind::Torsion => "torsion",
+    };
+    MODE_KIND.value_of(name).expect("every kind is an item")
 }
 
 /// A Newton failure or a singular matrix may pass with a smaller step: the importer can retry
@@ -707,6 +772,15 @@ impl Model for RotorBlade {
     }
 
     fn write_outputs(&self, values: &mut Values) {
+        for (k, [f, z, kind]) in self.refs.modes.iter().enumerate() {
+            let (freq, zeta, kind_value) = match self.modes.get(k) {
+                Some(m) => (m.frequency_hz, m.damping_ratio, kind_value(m.kind)),
+                None => (0.0, 0.0, 1),
+            };
+            values.set_real(*f, freq);
+            values.set_real(*z, zeta);
+            values.set_integer(*kind, kind_value);
+        }
         let o = self.blade.outputs();
         for (vr, f) in &self.refs.scalar_outputs {
             values.set_real(*vr, f(&o));
