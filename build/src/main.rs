@@ -27,8 +27,10 @@ fn main() -> ExitCode {
 }
 
 fn run(args: Vec<String>) -> Result<(), String> {
-    let workspace = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
-    let mut lib = workspace.join("target/release/librotorblade.so");
+    let target = std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("../target"));
+    let mut lib = target.join("release/librotorblade.so");
     let mut descriptions = None;
     let mut out = None;
     let mut it = args.into_iter();

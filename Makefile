@@ -1,0 +1,56 @@
+# RotorBlade: build the FMUs, run the demo, run every test.
+#
+#   make fmu     build dist/*.fmu (the Rust library, then the packaging tool)
+#   make demo    build, then run examples/impedance_device_demo.py (CSV and PNG under results/)
+#   make test    build, then rustfmt check, clippy, cargo tests and the Python tests (fmpy, libcosim)
+#   make bench   cargo benchmarks
+#   make descriptions  regenerate the checked-in modelDescription/*.xml from the variable tables
+#   make venv    the Python virtual environment .venv (re-made only when requirements.txt changes)
+#   make clean   remove build outputs (make distclean also removes .venv)
+
+PYTHON ?= python3
+VENV   := .venv
+PY     := $(VENV)/bin/python
+# Touched after a successful install: the venv is rebuilt only when requirements.txt is newer.
+VENV_STAMP := $(VENV)/.requirements-installed
+
+.PHONY: all venv fmu descriptions demo test bench clean distclean
+
+all: fmu
+
+venv: $(VENV_STAMP)
+
+$(VENV_STAMP): requirements.txt
+	$(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --disable-pip-version-check --quiet -r requirements.txt
+	touch $@
+
+# cargo decides what is out of date, so these always run (and are quick when nothing changed).
+fmu:
+	cargo build --release --lib
+	cargo run --release -p fmu-build -- dist
+
+# The checked-in copies; a cargo test fails when they are stale (make fmu does not touch them).
+descriptions:
+	cargo run --release -p fmu-build -- --descriptions modelDescription
+
+demo: venv fmu
+	$(PY) examples/impedance_device_demo.py
+
+# pytest exits 5 when it collects no test: a failure here, not a pass (and make stops on it).
+test: fmu venv
+	cargo fmt --all -- --check
+	cargo clippy --workspace --all-targets -- -D warnings
+	cargo test --workspace
+	$(PY) -m pytest tests/python || { rc=$$?; [ $$rc -ne 5 ] || echo 'pytest collected no tests' >&2; exit $$rc; }
+
+bench:
+	cargo bench
+
+clean:
+	cargo clean
+	rm -rf dist results .pytest_cache
+	find tests examples -name __pycache__ -type d -prune -exec rm -rf {} +
+
+distclean: clean
+	rm -rf $(VENV)
