@@ -1,7 +1,7 @@
 # RotorBlade: build the FMUs, run the demo, run every test.
 #
 #   make fmu     build dist/*.fmu (the Rust library, then the packaging tool)
-#   make demo    build, then run examples/impedance_device_demo.py (CSV and PNG under results/)
+#   make demo    build, then run the device sweep and the seed's case through fmpy (CSV and PNG under results/)
 #   make test    build, then rustfmt check, clippy, cargo tests and the Python tests (fmpy, libcosim)
 #   make bench   cargo benchmarks
 #   make descriptions  regenerate the checked-in modelDescription/*.xml from the variable tables
@@ -36,6 +36,7 @@ descriptions:
 
 demo: venv fmu
 	$(PY) examples/impedance_device_demo.py
+	$(PY) examples/seed_case.py
 
 # pytest exits 5 when it collects no test: a failure here, not a pass (and make stops on it).
 test: fmu venv
