@@ -37,6 +37,9 @@ descriptions:
 demo: venv fmu
 	$(PY) examples/impedance_device_demo.py
 	$(PY) examples/seed_case.py
+	mkdir -p results
+	cargo run --release --example campbell -- results/campbell.csv
+	$(PY) examples/campbell_plot.py results/campbell.csv
 
 # pytest exits 5 when it collects no test: a failure here, not a pass (and make stops on it).
 test: fmu venv

@@ -4,6 +4,8 @@
 //! `cargo bench --bench fmi_step` prints microseconds per call: the median of several
 //! repetitions, so that a noisy machine disturbs the figure less.
 
+mod common;
+
 use std::hint::black_box;
 use std::time::Instant;
 
@@ -60,18 +62,8 @@ fn median_us(reps: usize, n: usize, mut f: impl FnMut(usize)) -> f64 {
 }
 
 fn main() {
-    let machine = std::fs::read_to_string("/proc/cpuinfo")
-        .ok()
-        .and_then(|s| {
-            s.lines()
-                .find(|l| l.starts_with("model name"))
-                .map(|l| l.split(':').nth(1).unwrap_or("").trim().to_string())
-        })
-        .unwrap_or_else(|| "unknown CPU".into());
-    println!(
-        "machine: {machine}, {} logical CPUs",
-        std::thread::available_parallelism().map_or(0, |n| n.get())
-    );
+    println!("machine: {}", common::machine());
+    println!("load average (1, 5, 15 min): {}", common::load_average());
 
     bench_model("ImpedanceDevice");
 }
