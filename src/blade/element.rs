@@ -78,8 +78,11 @@ impl SectionConstants {
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Drive {
     pub frame: FrameMotion,
-    /// Root pitch theta_root, its rate and acceleration (rad, rad/s, rad/s^2).
+    /// Root pitch theta_root, its rate and acceleration (rad, rad/s, rad/s^2): the rigid
+    /// pitch link's input plus the swashplate controls.
     pub pitch: [f64; 3],
+    /// Uniform induced downwash `lambda Omega R` through the disk, m/s (aerodynamics).
+    pub downwash: f64,
 }
 
 impl Drive {
@@ -100,7 +103,7 @@ pub const W: usize = 2;
 pub const PHI: usize = 3;
 
 #[inline(always)]
-fn interp<T: Real>(q: &[T; 16], field: usize, n: &[f64; 4]) -> T {
+pub(crate) fn interp<T: Real>(q: &[T; 16], field: usize, n: &[f64; 4]) -> T {
     q[2 * field] * n[0]
         + q[2 * field + 1] * n[1]
         + q[8 + 2 * field] * n[2]
@@ -438,6 +441,10 @@ pub struct PointState {
     pub elastic_torque: f64,
     /// Field values u, v, w, phi.
     pub fields: [f64; 4],
+    /// Axis velocity relative to the blade frame `r_c' = (u', v', w')`, m/s.
+    pub rcd: [f64; 3],
+    /// Section pitch `theta + phi` (root pitch, pretwist, elastic twist), rad.
+    pub theta_hat: f64,
 }
 
 /// The section state at local coordinate `s` in [0, 1] of element `el`.
@@ -534,5 +541,7 @@ pub fn point_state(
         elastic_tension: nn,
         elastic_torque: tq * (phi1 + sc.pretwist) + sc.gj * phi1,
         fields: [u, v, w, phi],
+        rcd: [k.rcd.x, k.rcd.y, k.rcd.z],
+        theta_hat: theta + phi,
     }
 }

@@ -9,6 +9,14 @@
 //! next to the very stiff axial modes) and scaled; frequencies are in the rotating frame.
 //! Each mode is classified by where its kinetic energy sits (extension, lag, flap, twist).
 //! Dense algebra: this is not on the time-step path.
+//!
+//! With the aerodynamics on, the equilibrium is the hover trim at the collective in effect
+//! (plus the root-pitch input; the cyclic is ignored, it would make the system periodic), with
+//! the uniform inflow iterated to momentum consistency, and the matrices contain the
+//! aerodynamic damping and stiffness (the inflow held at its trim value: the perturbation
+//! of the inflow is not a degree of freedom of the linearization, which is exact for
+//! `aero.inflow_time_constant` much longer than the mode's period and a close approximation
+//! otherwise).
 
 use super::BladeError;
 use super::model::{BladeModel, DOF_PER_NODE};
@@ -26,6 +34,8 @@ pub struct Linearization {
     pub free_dofs: Vec<usize>,
     /// The equilibrium (all degrees of freedom).
     pub equilibrium: Vec<f64>,
+    /// The trim inflow ratio (0 without aerodynamics).
+    pub inflow_ratio: f64,
 }
 
 /// Which motion dominates a mode.
@@ -58,21 +68,35 @@ pub struct Mode {
 
 impl BladeModel {
     /// Linearizes about the static equilibrium at rotor speed `omega` (rad/s), with the pitch
-    /// and external loads of the current inputs.
+    /// (root-pitch input plus the collective in effect) and external loads of the current
+    /// inputs.
     pub fn linearize(&self, omega: f64) -> Result<Linearization, BladeError> {
+        self.linearize_at(omega, self.controls.collective)
+    }
+
+    /// Linearizes about the hover trim at rotor speed `omega` and collective `collective`
+    /// (rad; added to the root-pitch input).
+    pub fn linearize_at(&self, omega: f64, collective: f64) -> Result<Linearization, BladeError> {
         let st = &self.structure;
         let n = st.ndof;
-        let pitch = [self.inputs.pitch[0], 0.0, 0.0];
-        let drive = st.drive(0.0, omega, 0.0, pitch);
+        let pitch = [self.inputs.pitch[0] + collective, 0.0, 0.0];
+        let drive_at = |downwash: f64| {
+            let mut d = st.drive(0.0, omega, 0.0, pitch);
+            d.downwash = downwash;
+            d
+        };
         let mut f_ext = vec![0.0; n];
         st.external_forces(&self.inputs.loads, &mut f_ext);
         let mut q = vec![0.0; n];
-        st.solve_static(
-            &drive,
+        let lambda = st.solve_trim(
+            drive_at,
             &f_ext,
             &mut q,
             self.config.solver.newton_tolerance * 1e-4,
+            0.0,
         )?;
+        let drive =
+            drive_at(lambda * omega * st.aero.map_or(0.0, |a: super::aero::AeroParams| a.radius));
         let free: Vec<usize> = (0..n).filter(|i| !st.fixed[*i]).collect();
         let mut map = vec![usize::MAX; n];
         for (k, &i) in free.iter().enumerate() {
@@ -104,12 +128,24 @@ impl BladeModel {
             stiffness,
             free_dofs: free,
             equilibrium: q,
+            inflow_ratio: lambda,
         })
     }
 
     /// The `count` lowest modes at rotor speed `omega`.
     pub fn modes(&self, omega: f64, count: usize) -> Result<Vec<Mode>, BladeError> {
         self.linearize(omega)?.modes(count)
+    }
+
+    /// The `count` lowest modes at rotor speed `omega` and collective `collective` (rad): with
+    /// the aerodynamics on, their damping ratios include the aerodynamic damping.
+    pub fn modes_at(
+        &self,
+        omega: f64,
+        collective: f64,
+        count: usize,
+    ) -> Result<Vec<Mode>, BladeError> {
+        self.linearize_at(omega, collective)?.modes(count)
     }
 }
 

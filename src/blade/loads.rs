@@ -18,7 +18,8 @@
 //! `EI_flap w''` and `EI_lag v''` (and the shears are `-d(moment)/dx` plus the distributed
 //! moment terms).
 
-use super::element::{Drive, PointState, point_state};
+use super::aero::{AeroOutputs, SectionAero, section_loads};
+use super::element::{Drive, PHI, PointState, U, V, W, interp, point_state};
 use super::hermite::gauss_unit;
 use super::model::{BladeModel, DOF_PER_NODE};
 
@@ -97,6 +98,9 @@ pub struct BladeOutputs {
     pub hub_moment: [f64; 3],
     pub stations: [Station; STATION_COUNT],
     pub energy: Energies,
+    /// Rotor thrust, torque, power, coefficients, inflow and sectional airloads (zero when
+    /// the aerodynamics is off).
+    pub aero: AeroOutputs,
 }
 
 fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
@@ -135,17 +139,103 @@ impl BladeModel {
         )
     }
 
-    fn external_at(&self, x: f64) -> ([f64; 3], [f64; 3]) {
+    /// Aerodynamic loads per unit length `[F_y, F_z, M]` at a point (zero when off).
+    fn aero_at(&self, drive: &Drive, p: &PointState) -> [f64; 3] {
+        let Some(a) = &self.structure.aero else {
+            return [0.0; 3];
+        };
+        let tip = a.tip_factor(p.x, a.inflow_ratio(drive));
+        let v3 = |v: [f64; 3]| super::scalar::V3::new(v[0], v[1], v[2]);
+        section_loads(
+            a,
+            &drive.frame,
+            drive.downwash,
+            tip,
+            p.theta_hat,
+            v3(p.rc),
+            v3(p.rcd),
+        )
+    }
+
+    /// External, aerodynamic and higher-harmonic loads per unit length at a point: force
+    /// (blade axes) and moment about the axis point.
+    fn external_at(&self, drive: &Drive, p: &PointState) -> ([f64; 3], [f64; 3]) {
+        let x = p.x;
         let l = &self.inputs.loads;
         let r = (x / self.structure.length * (STATION_COUNT - 1) as f64)
             .clamp(0.0, (STATION_COUNT - 1) as f64);
         let k = (r.floor() as usize).min(STATION_COUNT - 2);
         let t = r - k as f64;
         let i = |a: &[f64; STATION_COUNT]| a[k] * (1.0 - t) + a[k + 1] * t;
+        let [fy, fz, m] = self.aero_at(drive, p);
+        let hh = if self.structure.hh_shape.is_empty() {
+            0.0
+        } else {
+            let rr = (self.structure.root_offset + x)
+                / (self.structure.root_offset + self.structure.length);
+            self.aero.hh_amplitude * rr * rr * self.structure.hh_factor(self.state.azimuth)
+        };
         (
-            [0.0, i(&l.station_lag), i(&l.station_flap)],
-            [i(&l.station_pitch), 0.0, 0.0],
+            [0.0, i(&l.station_lag) + fy, i(&l.station_flap) + fz + hh],
+            [i(&l.station_pitch) + m, 0.0, 0.0],
         )
+    }
+
+    /// The rotor's aerodynamic outputs at the state.
+    pub fn aero_outputs(&self) -> AeroOutputs {
+        let Some(a) = self.structure.aero else {
+            return AeroOutputs::default();
+        };
+        let drive = self.drive_now(&self.inputs);
+        let lambda = a.inflow_ratio(&drive);
+        let (mut thrust, mut torque) = (0.0, 0.0);
+        for (e, el) in self.structure.elements.iter().enumerate() {
+            let (q, qd, _) = self.element_slices(e);
+            for g in &el.gauss {
+                let n = &g.n;
+                let rc = super::scalar::V3::new(
+                    interp(&q, U, n) + g.x,
+                    interp(&q, V, n),
+                    interp(&q, W, n),
+                );
+                let rcd =
+                    super::scalar::V3::new(interp(&qd, U, n), interp(&qd, V, n), interp(&qd, W, n));
+                let th = interp(&q, PHI, n) + drive.pitch[0] + self.structure.sc.pretwist * g.x;
+                let tip = a.tip_factor(g.x, lambda);
+                let [fy, fz, _] = section_loads(&a, &drive.frame, drive.downwash, tip, th, rc, rcd);
+                thrust += g.weight * fz;
+                torque -= g.weight * fy * (a.root_offset + rc.x);
+            }
+        }
+        thrust *= a.blade_count;
+        torque *= a.blade_count;
+        let omega = drive.frame.omega[2];
+        let unit = a.thrust_unit(omega);
+        let (ct, cq) = if unit > 0.0 {
+            (thrust / unit, torque / (unit * a.radius))
+        } else {
+            (0.0, 0.0)
+        };
+        let r = self.structure.length;
+        let stations = std::array::from_fn(|k| {
+            let x = r * k as f64 / (STATION_COUNT - 1) as f64;
+            let (e, s) = self.locate(x);
+            let [fy, fz, m] = self.aero_at(&drive, &self.point(&drive, e, s));
+            SectionAero {
+                lift: fz,
+                drag: -fy,
+                moment: m,
+            }
+        });
+        AeroOutputs {
+            thrust,
+            torque,
+            power: torque * omega,
+            ct,
+            cq,
+            inflow_ratio: self.state.inflow,
+            stations,
+        }
     }
 
     /// Loads at `x` (m from the root) by the equilibrium of the part outboard of it.
@@ -168,7 +258,7 @@ impl BladeModel {
         for g in 0..gx.len() {
             let s = s_start + (1.0 - s_start) * gx[g];
             let p = self.point(drive, e, s);
-            let (pe, qe) = self.external_at(p.x);
+            let (pe, qe) = self.external_at(drive, &p);
             let force = [
                 p.inertial_force[0] + pe[0],
                 p.inertial_force[1] + pe[1],
@@ -301,6 +391,7 @@ impl BladeModel {
             hub_moment: rot(mh),
             stations,
             energy: self.energies(),
+            aero: self.aero_outputs(),
         }
     }
 }

@@ -7,6 +7,8 @@
 //! banded LU, spanwise loads recovered from equilibrium, and a linearization for modes.
 //!
 //! Layout (each small enough to read in one sitting):
+//! - [`aero`]: quasi-steady hover aerodynamics, uniform (dynamic) inflow, pitch controls and
+//!   the higher-harmonic excitation (off by default);
 //! - [`section`]: section constants, the seed's blade, validation by FMU variable name;
 //! - [`kinematics`]: rigid hub transforms `T, T', T''`, the D-H chain of seed Table 1, the
 //!   rotor-speed schedule;
@@ -31,6 +33,7 @@
 //! assert!(out.tip.flap.is_finite());
 //! ```
 
+pub mod aero;
 pub mod banded;
 pub mod element;
 pub mod hermite;
@@ -43,6 +46,7 @@ pub mod section;
 #[cfg(test)]
 mod testing;
 
+pub use aero::{AeroConfig, AeroOutputs, PitchControls, SectionAero};
 pub use kinematics::{FrameMotion, RigidMotion, RotorSpeed, SpinUp};
 pub use linearize::{Linearization, Mode, ModeKind};
 pub use loads::{BladeOutputs, STATION_COUNT};

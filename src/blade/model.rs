@@ -32,6 +32,10 @@
 #![allow(clippy::needless_range_loop)]
 
 use super::BladeError;
+use super::aero::{
+    AeroConfig, AeroParams, PitchControls, element_thrust_terms, momentum_inflow,
+    subtract_element_aero,
+};
 use super::banded::BandMatrix;
 use super::element::{Drive, SectionConstants, element_forces};
 use super::hermite::Element;
@@ -272,6 +276,8 @@ pub struct BladeState {
     pub newton_eta: f64,
     pub newton_theta: f64,
     pub anchor: Option<TangentAnchor>,
+    /// Uniform inflow ratio lambda (the dynamic-inflow state; 0 without aerodynamics).
+    pub inflow: f64,
 }
 
 const FRAME_LEN: usize = 15;
@@ -307,14 +313,15 @@ impl BladeState {
             newton_eta: 1.0,
             newton_theta: 0.0,
             anchor: None,
+            inflow: 0.0,
         }
     }
 
     /// Flat layout: `[n, t, psi, eta, theta, has_anchor, q, q', q'', a,
-    /// (dt, frame(15), pitch(3), q, q', q'') if has_anchor]`.
+    /// (dt, frame(15), pitch(3), downwash, q, q', q'') if has_anchor, inflow]`.
     pub fn to_vec(&self) -> Vec<f64> {
         let n = self.q.len();
-        let mut v = Vec::with_capacity(6 + 7 * n + 19);
+        let mut v = Vec::with_capacity(7 + 7 * n + 20);
         v.extend_from_slice(&[
             n as f64,
             self.time,
@@ -331,10 +338,12 @@ impl BladeState {
             v.push(a.dt);
             frame_to(&a.drive.frame, &mut v);
             v.extend_from_slice(&a.drive.pitch);
+            v.push(a.drive.downwash);
             v.extend_from_slice(&a.q);
             v.extend_from_slice(&a.qd);
             v.extend_from_slice(&a.qdd);
         }
+        v.push(self.inflow);
         v
     }
 
@@ -344,10 +353,10 @@ impl BladeState {
             return Err(BladeError::BadState(format!("expected {n} unknowns")));
         }
         let has_anchor = s[5] == 1.0;
-        let len = 6
+        let len = 7
             + 4 * n
             + if has_anchor {
-                1 + FRAME_LEN + 3 + 3 * n
+                1 + FRAME_LEN + 4 + 3 * n
             } else {
                 0
             };
@@ -360,12 +369,13 @@ impl BladeState {
         let part = |k: usize| s[6 + k * n..6 + (k + 1) * n].to_vec();
         let anchor = if has_anchor {
             let b = 6 + 4 * n;
-            let a = b + 1 + FRAME_LEN + 3;
+            let a = b + 1 + FRAME_LEN + 4;
             Some(TangentAnchor {
                 dt: s[b],
                 drive: Drive {
                     frame: frame_from(&s[b + 1..b + 1 + FRAME_LEN]),
-                    pitch: [s[a - 3], s[a - 2], s[a - 1]],
+                    pitch: [s[a - 4], s[a - 3], s[a - 2]],
+                    downwash: s[a - 1],
                 },
                 q: s[a..a + n].to_vec(),
                 qd: s[a + n..a + 2 * n].to_vec(),
@@ -384,6 +394,7 @@ impl BladeState {
             qdd: part(2),
             accel_aux: part(3),
             anchor,
+            inflow: s[len - 1],
         })
     }
 }
@@ -398,10 +409,24 @@ pub struct Structure {
     pub length: f64,
     pub root_offset: f64,
     pub gravity: f64,
+    /// The aerodynamics (None when off).
+    pub aero: Option<AeroParams>,
+    /// Generalized force of the higher-harmonic lift at unit `cos(N psi + phase)` (empty when
+    /// its amplitude is zero), with `N` and the phase.
+    pub hh_shape: Vec<f64>,
+    pub hh_harmonic: f64,
+    pub hh_phase: f64,
 }
 
 impl Structure {
+    /// The structure without aerodynamics.
     pub fn new(config: &BladeConfig) -> Self {
+        Self::with_aero(config, &AeroConfig::default())
+    }
+
+    /// The structure with the aerodynamics of `aero` (when enabled) and its higher-harmonic
+    /// excitation (when its amplitude is not zero).
+    pub fn with_aero(config: &BladeConfig, aero: &AeroConfig) -> Self {
         let ne = config.elements;
         // Geometric grading: h_k = h_0 r^k with r^(ne - 1) = mesh_grading.
         let ratio = if ne > 1 {
@@ -432,6 +457,21 @@ impl Structure {
         if config.section.ec1 > 0.0 {
             fixed[7] = true;
         }
+        let radius = config.root_offset + config.length;
+        let mut hh_shape = Vec::new();
+        if aero.hh_amplitude != 0.0 {
+            hh_shape = vec![0.0; ndof];
+            for (e, el) in elements.iter().enumerate() {
+                for g in &el.gauss {
+                    let r = (config.root_offset + g.x) / radius;
+                    let p = aero.hh_amplitude * r * r * g.weight;
+                    let o = DOF_PER_NODE * e;
+                    for (k, idx) in [4, 5, 12, 13].into_iter().enumerate() {
+                        hh_shape[o + idx] += p * g.n[k];
+                    }
+                }
+            }
+        }
         Self {
             sc: SectionConstants::new(&config.section, config.structural_damping),
             elements,
@@ -440,7 +480,102 @@ impl Structure {
             length: config.length,
             root_offset: config.root_offset,
             gravity: config.gravity,
+            aero: aero.enabled.then(|| {
+                AeroParams::new(
+                    aero,
+                    config.section.chord,
+                    config.root_offset,
+                    config.length,
+                )
+            }),
+            hh_shape,
+            hh_harmonic: aero.hh_harmonic as f64,
+            hh_phase: aero.hh_phase,
         }
+    }
+
+    /// The factor `cos(N psi + phase)` of the higher-harmonic load at azimuth `psi`.
+    pub fn hh_factor(&self, psi: f64) -> f64 {
+        if self.hh_shape.is_empty() {
+            0.0
+        } else {
+            (self.hh_harmonic * psi + self.hh_phase).cos()
+        }
+    }
+
+    /// External generalized force `f_ext + hh * hh_shape` of row `i`.
+    #[inline(always)]
+    pub fn external_row(&self, f_ext: &[f64], hh: f64, i: usize) -> f64 {
+        if self.hh_shape.is_empty() {
+            f_ext[i]
+        } else {
+            f_ext[i] + hh * self.hh_shape[i]
+        }
+    }
+
+    /// `(c0, c1)`: the rotor thrust coefficient is `c0 - c1 lambda` with the blade's motion
+    /// frozen (zero without aerodynamics or at rest).
+    pub fn thrust_coefficient_terms(&self, drive: &Drive, q: &[f64], qd: &[f64]) -> (f64, f64) {
+        let Some(p) = &self.aero else {
+            return (0.0, 0.0);
+        };
+        let unit = p.thrust_unit(drive.frame.omega[2]);
+        if unit <= 0.0 || !unit.is_finite() {
+            return (0.0, 0.0);
+        }
+        let (mut t0, mut t1) = (0.0, 0.0);
+        for (e, el) in self.elements.iter().enumerate() {
+            let o = DOF_PER_NODE * e;
+            let qe: &[f64; 16] = q[o..o + 16].try_into().expect("element slice");
+            let qde: &[f64; 16] = qd[o..o + 16].try_into().expect("element slice");
+            let (a, b) = element_thrust_terms(el, p, drive, self.sc.pretwist, qe, qde);
+            t0 += a;
+            t1 += b;
+        }
+        (p.blade_count * t0 / unit, p.blade_count * t1 / unit)
+    }
+
+    /// The momentum inflow ratio consistent with the blade's present motion (0 without
+    /// aerodynamics).
+    pub fn momentum_inflow(&self, drive: &Drive, q: &[f64], qd: &[f64]) -> f64 {
+        let (c0, c1) = self.thrust_coefficient_terms(drive, q, qd);
+        momentum_inflow(c0, c1)
+    }
+
+    /// The static equilibrium with the inflow consistent with it: alternates
+    /// [`solve_static`](Self::solve_static) with the momentum inflow until the inflow ratio
+    /// settles (to 1e-12). `drive_at(downwash)` gives the drive for a downwash; returns the
+    /// inflow ratio. Without aerodynamics it is one static solve.
+    pub fn solve_trim(
+        &self,
+        drive_at: impl Fn(f64) -> Drive,
+        f_ext: &[f64],
+        q: &mut [f64],
+        tol: f64,
+        lambda0: f64,
+    ) -> Result<f64, BladeError> {
+        let Some(p) = self.aero else {
+            self.solve_static(&drive_at(0.0), f_ext, q, tol)?;
+            return Ok(0.0);
+        };
+        let zero = vec![0.0; self.ndof];
+        let mut lambda = lambda0;
+        for _ in 0..200 {
+            let wr = drive_at(0.0).frame.omega[2] * p.radius;
+            let drive = drive_at(lambda * wr);
+            self.solve_static(&drive, f_ext, q, tol)?;
+            let next = self.momentum_inflow(&drive, q, &zero);
+            let done = (next - lambda).abs() <= 1e-12 * (1.0 + lambda.abs());
+            lambda = next;
+            if done {
+                self.solve_static(&drive_at(lambda * wr), f_ext, q, tol)?;
+                return Ok(lambda);
+            }
+        }
+        Err(BladeError::NoEquilibrium {
+            omega: drive_at(0.0).frame.omega[2],
+            residual: f64::NAN,
+        })
     }
 
     /// The drive of the hingeless hub at azimuth `psi`.
@@ -452,6 +587,7 @@ impl Structure {
                 -self.gravity,
             ]),
             pitch,
+            downwash: 0.0,
         }
     }
 
@@ -465,6 +601,9 @@ impl Structure {
             let qde: &[f64; 16] = qd[o..o + 16].try_into().expect("element slice");
             let qdde: &[f64; 16] = qdd[o..o + 16].try_into().expect("element slice");
             element_forces(el, &self.sc, drive, qe, qde, qdde, &mut fe);
+            if let Some(p) = &self.aero {
+                subtract_element_aero(el, p, drive, self.sc.pretwist, qe, qde, &mut fe);
+            }
             for (r, f) in out[o..o + 16].iter_mut().zip(fe.iter()) {
                 *r += f;
             }
@@ -490,6 +629,9 @@ impl Structure {
             let qdde: [Dual<16>; 16] =
                 std::array::from_fn(|j| Dual::seeded(qdd[o + j], j, coef[2]));
             element_forces(el, &self.sc, drive, &qe, &qde, &qdde, &mut out);
+            if let Some(p) = &self.aero {
+                subtract_element_aero(el, p, drive, self.sc.pretwist, &qe, &qde, &mut out);
+            }
             for (i, r) in out.iter().enumerate() {
                 for (j, d) in r.d.iter().enumerate() {
                     if *d != 0.0 {
@@ -713,6 +855,10 @@ struct Work {
 #[derive(Clone, Debug)]
 pub struct BladeModel {
     pub(crate) config: BladeConfig,
+    pub(crate) aero: AeroConfig,
+    /// The pitch controls in effect (of the last step), and those held for the next steps.
+    pub(crate) controls: PitchControls,
+    next_controls: PitchControls,
     pub(crate) structure: Structure,
     pub(crate) state: BladeState,
     pub(crate) inputs: BladeInputs,
@@ -733,10 +879,17 @@ pub struct BladeModel {
 }
 
 impl BladeModel {
-    /// Builds the model at rest (undeformed, t = 0); see [`initialize`](Self::initialize).
+    /// Builds the model at rest (undeformed, t = 0), without aerodynamics; see
+    /// [`initialize`](Self::initialize).
     pub fn new(config: BladeConfig) -> Result<Self, BladeError> {
+        Self::with_aero(config, AeroConfig::default())
+    }
+
+    /// Builds the model with the aerodynamics (and higher-harmonic excitation) of `aero`.
+    pub fn with_aero(config: BladeConfig, aero: AeroConfig) -> Result<Self, BladeError> {
         config.validate()?;
-        let structure = Structure::new(&config);
+        aero.validate(config.section.chord)?;
+        let structure = Structure::with_aero(&config, &aero);
         let n = structure.ndof;
         let inv_units = structure.row_units().iter().map(|u| 1.0 / u).collect();
         let state = BladeState::zeros(n);
@@ -777,6 +930,9 @@ impl BladeModel {
             backup: state.clone(),
             state,
             config,
+            aero,
+            controls: PitchControls::default(),
+            next_controls: PitchControls::default(),
             structure,
             inputs: BladeInputs::default(),
             f_ext: vec![0.0; n],
@@ -787,6 +943,33 @@ impl BladeModel {
 
     pub fn config(&self) -> &BladeConfig {
         &self.config
+    }
+
+    /// The aerodynamic parameters.
+    pub fn aero_config(&self) -> &AeroConfig {
+        &self.aero
+    }
+
+    /// Sets the pitch controls (`control.*`) held from the next step (or initialization) on;
+    /// non-finite or out-of-range values are refused with the variable's name.
+    pub fn set_controls(&mut self, controls: PitchControls) -> Result<(), BladeError> {
+        controls.validate()?;
+        self.next_controls = controls;
+        Ok(())
+    }
+
+    /// The pitch controls in effect at the state's time (those of the last step).
+    pub fn controls(&self) -> PitchControls {
+        self.controls
+    }
+
+    /// Sets the controls in effect and held (with [`set_state`](Self::set_state) and
+    /// [`set_inputs`](Self::set_inputs), to resume a saved simulation exactly).
+    pub fn restore_controls(&mut self, controls: PitchControls) -> Result<(), BladeError> {
+        controls.validate()?;
+        self.controls = controls;
+        self.next_controls = controls;
+        Ok(())
     }
 
     pub fn state(&self) -> &BladeState {
@@ -838,11 +1021,44 @@ impl BladeModel {
         }
     }
 
-    /// The drive (frame motion and pitch) at the state's time with the given inputs.
-    pub fn drive_now(&self, inputs: &BladeInputs) -> Drive {
+    /// The drive at azimuth `psi`, rotor speed `w`, acceleration `wd`, inflow ratio `lambda`:
+    /// the root pitch is the input's plus the controls'.
+    fn drive_at(
+        &self,
+        psi: f64,
+        w: f64,
+        wd: f64,
+        inputs: &BladeInputs,
+        controls: &PitchControls,
+        lambda: f64,
+    ) -> Drive {
+        let c = controls.pitch_at(psi, w, wd);
+        let p = inputs.pitch;
+        let mut d = self
+            .structure
+            .drive(psi, w, wd, [p[0] + c[0], p[1] + c[1], p[2] + c[2]]);
+        if let Some(a) = &self.structure.aero {
+            d.downwash = lambda * w * a.radius;
+        }
+        d
+    }
+
+    fn drive_with(&self, inputs: &BladeInputs, controls: &PitchControls) -> Drive {
         let (w, wd) = self.hub_at(inputs, self.state.time, self.state.time);
-        self.structure
-            .drive(self.state.azimuth, w, wd, inputs.pitch)
+        self.drive_at(
+            self.state.azimuth,
+            w,
+            wd,
+            inputs,
+            controls,
+            self.state.inflow,
+        )
+    }
+
+    /// The drive (frame motion, pitch and inflow) at the state's time with the given inputs
+    /// and the controls in effect.
+    pub fn drive_now(&self, inputs: &BladeInputs) -> Drive {
+        self.drive_with(inputs, &self.controls)
     }
 
     /// Starts at time `t0` from the undeformed blade at rest relative to the hub, with the
@@ -852,6 +1068,12 @@ impl BladeModel {
         self.state = BladeState::zeros(n);
         self.state.time = t0;
         self.state.azimuth = self.azimuth_at(inputs, t0);
+        self.controls = self.next_controls;
+        // The quasi-steady inflow of the blade's initial motion.
+        let drive = self.drive_now(inputs);
+        self.state.inflow = self
+            .structure
+            .momentum_inflow(&drive, &self.state.q, &self.state.qd);
         self.consistent_start(inputs)
     }
 
@@ -862,20 +1084,31 @@ impl BladeModel {
         self.state = BladeState::zeros(n);
         self.state.time = t0;
         self.state.azimuth = self.azimuth_at(inputs, t0);
+        self.controls = self.next_controls;
         let (w, _) = self.hub_at(inputs, t0, t0);
-        let drive = self
-            .structure
-            .drive(self.state.azimuth, w, 0.0, inputs.pitch);
+        let psi = self.state.azimuth;
+        // The pitch angle at psi, without its rates (a static problem).
+        let controls = self.controls;
+        let drive = |downwash: f64| {
+            let c = controls.pitch_at(psi, w, 0.0);
+            let mut d = self
+                .structure
+                .drive(psi, w, 0.0, [inputs.pitch[0] + c[0], 0.0, 0.0]);
+            d.downwash = downwash;
+            d
+        };
         self.structure
             .external_forces(&inputs.loads, &mut self.f_ext);
         let mut q = vec![0.0; n];
-        self.structure.solve_static(
-            &drive,
+        let lambda = self.structure.solve_trim(
+            drive,
             &self.f_ext,
             &mut q,
             self.config.solver.newton_tolerance * 1e-3,
+            0.0,
         )?;
         self.state.q = q;
+        self.state.inflow = lambda;
         self.consistent_start(inputs)
     }
 
@@ -898,8 +1131,9 @@ impl BladeModel {
             [0.0, 0.0, 1.0],
             |i, j, v| m.add(i, j, v),
         );
+        let hh = self.structure.hh_factor(self.state.azimuth);
         for i in 0..n {
-            r[i] = self.f_ext[i] - r[i];
+            r[i] = self.structure.external_row(&self.f_ext, hh, i) - r[i];
             if self.structure.fixed[i] {
                 m.fix(i);
                 r[i] = 0.0;
@@ -975,10 +1209,11 @@ impl BladeModel {
     /// variable `a` with it) is shifted by `M0^-1` times the new imbalance, so that a load step
     /// costs no order of accuracy (`M0`: the constant mass matrix of the undeformed blade).
     fn apply_inputs(&mut self, inputs: &BladeInputs) -> Result<(), BladeError> {
-        let old_drive = self.drive_now(&self.inputs);
-        let new_drive = self.drive_now(inputs);
+        let old_drive = self.drive_with(&self.inputs, &self.controls);
+        let new_drive = self.drive_with(inputs, &self.next_controls);
         let changed = inputs.loads != self.inputs.loads || old_drive != new_drive;
         self.inputs = *inputs;
+        self.controls = self.next_controls;
         if !changed {
             return Ok(());
         }
@@ -987,6 +1222,7 @@ impl BladeModel {
         self.structure
             .external_forces(&inputs.loads, &mut self.f_ext);
         let n = self.structure.ndof;
+        let hh = self.structure.hh_factor(self.state.azimuth);
         let w = &mut self.work;
         let s = &mut self.state;
         // f is linear in q'': a fixed-point iteration on M0 converges at the (small) rate
@@ -998,7 +1234,7 @@ impl BladeModel {
                 w.r[i] = if self.structure.fixed[i] {
                     0.0
                 } else {
-                    self.f_ext[i] - w.r[i]
+                    self.structure.external_row(&self.f_ext, hh, i) - w.r[i]
                 };
             }
             self.mass0.solve(&mut w.r);
@@ -1095,7 +1331,9 @@ impl BladeModel {
                 self.state.azimuth + 0.5 * dt * (w0 + w1)
             }
         };
-        let drive = self.structure.drive(psi1, w1, wd1, inputs.pitch);
+        let lambda1 = self.next_inflow(&inputs, dt, t_start);
+        let drive = self.drive_at(psi1, w1, wd1, &inputs, &self.controls, lambda1);
+        let hh = self.structure.hh_factor(psi1);
         let GenAlpha {
             am,
             af,
@@ -1143,7 +1381,7 @@ impl BladeModel {
                 let anchor = self.state.anchor.clone().expect("anchor present");
                 self.build_iteration(&anchor)?;
             }
-            match self.newton(&drive, dt, t1) {
+            match self.newton(&drive, hh, dt, t1) {
                 Ok(k) => {
                     let s = &mut self.state;
                     let w = &self.work;
@@ -1157,6 +1395,7 @@ impl BladeModel {
                     s.qdd.copy_from_slice(&w.qdd);
                     s.time = t1;
                     s.azimuth = psi1;
+                    s.inflow = lambda1;
                     return Ok(k);
                 }
                 Err(e) => {
@@ -1169,8 +1408,36 @@ impl BladeModel {
         unreachable!("the second attempt returns")
     }
 
-    /// Newton iterations on the work vectors (already holding the predictor).
-    fn newton(&mut self, drive: &Drive, dt: f64, t1: f64) -> Result<usize, BladeError> {
+    /// The inflow ratio at the end of a substep of `dt` from the state: the dynamic inflow
+    /// `tau lambda' = lambda_mom - lambda` integrated exponentially with the momentum inflow
+    /// of the blade's motion at the start of the substep (quasi-steady when `tau = 0`).
+    fn next_inflow(&self, inputs: &BladeInputs, dt: f64, t_start: f64) -> f64 {
+        let Some(p) = &self.structure.aero else {
+            return 0.0;
+        };
+        let (w, wd) = self.hub_at(inputs, self.state.time, t_start);
+        let drive = self.drive_at(
+            self.state.azimuth,
+            w,
+            wd,
+            inputs,
+            &self.controls,
+            self.state.inflow,
+        );
+        let target = self
+            .structure
+            .momentum_inflow(&drive, &self.state.q, &self.state.qd);
+        let tau = p.inflow_time_constant;
+        if tau > 0.0 {
+            target + (self.state.inflow - target) * (-dt / tau).exp()
+        } else {
+            target
+        }
+    }
+
+    /// Newton iterations on the work vectors (already holding the predictor); `hh` is the
+    /// factor of the higher-harmonic load at the end of the step.
+    fn newton(&mut self, drive: &Drive, hh: f64, dt: f64, t1: f64) -> Result<usize, BladeError> {
         let (bp, gp) = self.coeffs.derivatives(dt);
         let n = self.structure.ndof;
         let max_it = self.config.solver.max_iterations;
@@ -1178,7 +1445,12 @@ impl BladeModel {
         // Hairer & Wanner's rate memory, with a slow growth (instead of their power 0.8) so
         // that a step accepted after one iteration re-measures the rate every few steps.
         let mut eta = (self.state.newton_eta * 1.25).clamp(1e-6, 1.0);
-        let f_ext_max = self.f_ext.iter().fold(0.0f64, |a, b| a.max(b.abs()));
+        let f_ext_max = self.f_ext.iter().fold(0.0f64, |a, b| a.max(b.abs()))
+            + self
+                .structure
+                .hh_shape
+                .iter()
+                .fold(0.0f64, |a, b| a.max(b.abs()));
         let tol_force = (self.config.solver.newton_tolerance
             * self.structure.sc.m
             * self.structure.length
@@ -1193,7 +1465,7 @@ impl BladeModel {
                 let r = if self.structure.fixed[i] {
                     0.0
                 } else {
-                    self.f_ext[i] - w.r[i]
+                    self.structure.external_row(&self.f_ext, hh, i) - w.r[i]
                 };
                 w.r[i] = r;
             }
