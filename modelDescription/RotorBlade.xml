@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RotorBlade" guid="{09ad9e69-8d16-6119-53b4-c1b51a77bfb2}" description="Rotating elastic helicopter blade: nonlinear flap-lag-torsion-extension (Hodges-Dowell), finite elements, generalized-alpha" generationTool="RotorBlade fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RotorBlade" guid="{636c6ff4-f168-427b-039d-4e7092bb6e42}" description="Rotating elastic helicopter blade: nonlinear flap-lag-torsion-extension (Hodges-Dowell), finite elements, generalized-alpha" generationTool="RotorBlade fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RotorBlade" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -38,8 +38,14 @@
     <Unit name="J">
       <BaseUnit kg="1" m="2" s="-2"/>
     </Unit>
+    <Unit name="W">
+      <BaseUnit kg="1" m="2" s="-3"/>
+    </Unit>
     <Unit name="kg/m">
       <BaseUnit kg="1" m="-1"/>
+    </Unit>
+    <Unit name="kg/m3">
+      <BaseUnit kg="1" m="-3"/>
     </Unit>
     <Unit name="m2">
       <BaseUnit m="2"/>
@@ -55,6 +61,9 @@
     </Unit>
     <Unit name="rad/s2">
       <BaseUnit s="-2" rad="1"/>
+    </Unit>
+    <Unit name="1/rad">
+      <BaseUnit rad="-1"/>
     </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
@@ -174,7 +183,7 @@
     <ScalarVariable name="solver.newton_tolerance" valueReference="27" description="Newton tolerance as a fraction of the blade's weight m R g" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-12" max="0.5" start="1e-4"/>
     </ScalarVariable>
-    <ScalarVariable name="modes.rotor_speed" valueReference="28" description="Rotor speed at which the mode[k] natural frequencies are computed (linearization about the static equilibrium)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="modes.rotor_speed" valueReference="28" description="Rotor speed at which the mode[k] frequencies and damping ratios are computed (linearization about the static equilibrium at the start's collective, with the aerodynamics when on)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0" max="10000" start="206"/>
     </ScalarVariable>
     <ScalarVariable name="mode[1].frequency" valueReference="29" description="Damped natural frequency of mode 1 at modes.rotor_speed (rotating frame)" causality="calculatedParameter" variability="fixed" initial="calculated">
@@ -231,628 +240,777 @@
     <ScalarVariable name="mode[6].kind" valueReference="46" description="Motion that dominates mode 6" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Enumeration declaredType="ModeKind"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor.omega_input" valueReference="47" description="Rotor speed when rotor.speed_mode = input" causality="input" variability="continuous">
+    <ScalarVariable name="aero.enabled" valueReference="47" description="Quasi-steady hover aerodynamics (strip theory, uniform dynamic inflow) on" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="aero.air_density" valueReference="48" description="Air density rho" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" min="0" max="100" start="1.225"/>
+    </ScalarVariable>
+    <ScalarVariable name="aero.lift_slope" valueReference="49" description="Lift-curve slope a of the section (thin airfoil: 2 pi)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/rad" min="0" max="20" start="6.283185307179586"/>
+    </ScalarVariable>
+    <ScalarVariable name="aero.drag_coefficient" valueReference="50" description="Profile drag coefficient cd0" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="aero.drag_coefficient_1" valueReference="51" description="Linear profile drag term cd1 (cd = cd0 + cd1 alpha + cd2 alpha^2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/rad" min="-10" max="10" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="aero.drag_coefficient_2" valueReference="52" description="Quadratic profile drag term cd2, 1/rad^2" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="aero.ac_offset" valueReference="53" description="Aerodynamic centre ahead of the elastic axis (at most one chord either way)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="aero.tip_loss" valueReference="54" description="Prandtl tip-loss factor on lift and induced drag" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="aero.inflow_time_constant" valueReference="55" description="Time constant of the first-order uniform inflow (0: quasi-steady momentum inflow)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" max="10" start="0.02"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor.blade_count" valueReference="56" description="Blades of the rotor: solidity and the thrust the momentum inflow sees (the FMU simulates one blade)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="12" start="4"/>
+    </ScalarVariable>
+    <ScalarVariable name="aero.hh_amplitude" valueReference="57" description="Higher-harmonic flap load at the tip, A (x/R)^2 cos(N psi + phase): stands for the N/rev vibratory loads" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="-100000" max="100000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="aero.hh_harmonic" valueReference="58" description="Harmonic number N (per rev) of the higher-harmonic load" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="64" start="4"/>
+    </ScalarVariable>
+    <ScalarVariable name="aero.hh_phase" valueReference="59" description="Phase of the higher-harmonic load" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor.omega_input" valueReference="60" description="Rotor speed when rotor.speed_mode = input" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor.omega_dot_input" valueReference="48" description="Rotor angular acceleration when rotor.speed_mode = input" causality="input" variability="continuous">
+    <ScalarVariable name="rotor.omega_dot_input" valueReference="61" description="Rotor angular acceleration when rotor.speed_mode = input" causality="input" variability="continuous">
       <Real unit="rad/s2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="tip.force_flap" valueReference="49" description="External tip force along the blade's flap axis (up)" causality="input" variability="continuous">
+    <ScalarVariable name="tip.force_flap" valueReference="62" description="External tip force along the blade's flap axis (up)" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="tip.force_lag" valueReference="50" description="External tip force along the blade's lag axis (toward the leading edge)" causality="input" variability="continuous">
+    <ScalarVariable name="tip.force_lag" valueReference="63" description="External tip force along the blade's lag axis (toward the leading edge)" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].load_flap" valueReference="51" description="External flap load per unit length at x/R = 0.0 (interpolated linearly between stations)" causality="input" variability="continuous">
+    <ScalarVariable name="control.collective" valueReference="64" description="Collective pitch theta0 from the swashplate" causality="input" variability="continuous">
+      <Real unit="rad" min="-0.7853981633974483" max="0.7853981633974483" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="control.cyclic_cos" valueReference="65" description="Cyclic pitch theta1c (multiplies cos psi)" causality="input" variability="continuous">
+      <Real unit="rad" min="-0.7853981633974483" max="0.7853981633974483" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="control.cyclic_sin" valueReference="66" description="Cyclic pitch theta1s (multiplies sin psi)" causality="input" variability="continuous">
+      <Real unit="rad" min="-0.7853981633974483" max="0.7853981633974483" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[1].load_flap" valueReference="67" description="External flap load per unit length at x/R = 0.0 (interpolated linearly between stations)" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].load_lag" valueReference="52" description="External lag load per unit length at x/R = 0.0" causality="input" variability="continuous">
+    <ScalarVariable name="station[1].load_lag" valueReference="68" description="External lag load per unit length at x/R = 0.0" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].load_pitch" valueReference="53" description="External pitching moment per unit length about the elastic axis at x/R = 0.0" causality="input" variability="continuous">
+    <ScalarVariable name="station[1].load_pitch" valueReference="69" description="External pitching moment per unit length about the elastic axis at x/R = 0.0" causality="input" variability="continuous">
       <Real unit="N.m/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].load_flap" valueReference="54" description="External flap load per unit length at x/R = 0.1 (interpolated linearly between stations)" causality="input" variability="continuous">
+    <ScalarVariable name="station[2].load_flap" valueReference="70" description="External flap load per unit length at x/R = 0.1 (interpolated linearly between stations)" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].load_lag" valueReference="55" description="External lag load per unit length at x/R = 0.1" causality="input" variability="continuous">
+    <ScalarVariable name="station[2].load_lag" valueReference="71" description="External lag load per unit length at x/R = 0.1" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].load_pitch" valueReference="56" description="External pitching moment per unit length about the elastic axis at x/R = 0.1" causality="input" variability="continuous">
+    <ScalarVariable name="station[2].load_pitch" valueReference="72" description="External pitching moment per unit length about the elastic axis at x/R = 0.1" causality="input" variability="continuous">
       <Real unit="N.m/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].load_flap" valueReference="57" description="External flap load per unit length at x/R = 0.2 (interpolated linearly between stations)" causality="input" variability="continuous">
+    <ScalarVariable name="station[3].load_flap" valueReference="73" description="External flap load per unit length at x/R = 0.2 (interpolated linearly between stations)" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].load_lag" valueReference="58" description="External lag load per unit length at x/R = 0.2" causality="input" variability="continuous">
+    <ScalarVariable name="station[3].load_lag" valueReference="74" description="External lag load per unit length at x/R = 0.2" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].load_pitch" valueReference="59" description="External pitching moment per unit length about the elastic axis at x/R = 0.2" causality="input" variability="continuous">
+    <ScalarVariable name="station[3].load_pitch" valueReference="75" description="External pitching moment per unit length about the elastic axis at x/R = 0.2" causality="input" variability="continuous">
       <Real unit="N.m/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].load_flap" valueReference="60" description="External flap load per unit length at x/R = 0.3 (interpolated linearly between stations)" causality="input" variability="continuous">
+    <ScalarVariable name="station[4].load_flap" valueReference="76" description="External flap load per unit length at x/R = 0.3 (interpolated linearly between stations)" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].load_lag" valueReference="61" description="External lag load per unit length at x/R = 0.3" causality="input" variability="continuous">
+    <ScalarVariable name="station[4].load_lag" valueReference="77" description="External lag load per unit length at x/R = 0.3" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].load_pitch" valueReference="62" description="External pitching moment per unit length about the elastic axis at x/R = 0.3" causality="input" variability="continuous">
+    <ScalarVariable name="station[4].load_pitch" valueReference="78" description="External pitching moment per unit length about the elastic axis at x/R = 0.3" causality="input" variability="continuous">
       <Real unit="N.m/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].load_flap" valueReference="63" description="External flap load per unit length at x/R = 0.4 (interpolated linearly between stations)" causality="input" variability="continuous">
+    <ScalarVariable name="station[5].load_flap" valueReference="79" description="External flap load per unit length at x/R = 0.4 (interpolated linearly between stations)" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].load_lag" valueReference="64" description="External lag load per unit length at x/R = 0.4" causality="input" variability="continuous">
+    <ScalarVariable name="station[5].load_lag" valueReference="80" description="External lag load per unit length at x/R = 0.4" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].load_pitch" valueReference="65" description="External pitching moment per unit length about the elastic axis at x/R = 0.4" causality="input" variability="continuous">
+    <ScalarVariable name="station[5].load_pitch" valueReference="81" description="External pitching moment per unit length about the elastic axis at x/R = 0.4" causality="input" variability="continuous">
       <Real unit="N.m/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].load_flap" valueReference="66" description="External flap load per unit length at x/R = 0.5 (interpolated linearly between stations)" causality="input" variability="continuous">
+    <ScalarVariable name="station[6].load_flap" valueReference="82" description="External flap load per unit length at x/R = 0.5 (interpolated linearly between stations)" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].load_lag" valueReference="67" description="External lag load per unit length at x/R = 0.5" causality="input" variability="continuous">
+    <ScalarVariable name="station[6].load_lag" valueReference="83" description="External lag load per unit length at x/R = 0.5" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].load_pitch" valueReference="68" description="External pitching moment per unit length about the elastic axis at x/R = 0.5" causality="input" variability="continuous">
+    <ScalarVariable name="station[6].load_pitch" valueReference="84" description="External pitching moment per unit length about the elastic axis at x/R = 0.5" causality="input" variability="continuous">
       <Real unit="N.m/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].load_flap" valueReference="69" description="External flap load per unit length at x/R = 0.6 (interpolated linearly between stations)" causality="input" variability="continuous">
+    <ScalarVariable name="station[7].load_flap" valueReference="85" description="External flap load per unit length at x/R = 0.6 (interpolated linearly between stations)" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].load_lag" valueReference="70" description="External lag load per unit length at x/R = 0.6" causality="input" variability="continuous">
+    <ScalarVariable name="station[7].load_lag" valueReference="86" description="External lag load per unit length at x/R = 0.6" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].load_pitch" valueReference="71" description="External pitching moment per unit length about the elastic axis at x/R = 0.6" causality="input" variability="continuous">
+    <ScalarVariable name="station[7].load_pitch" valueReference="87" description="External pitching moment per unit length about the elastic axis at x/R = 0.6" causality="input" variability="continuous">
       <Real unit="N.m/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].load_flap" valueReference="72" description="External flap load per unit length at x/R = 0.7 (interpolated linearly between stations)" causality="input" variability="continuous">
+    <ScalarVariable name="station[8].load_flap" valueReference="88" description="External flap load per unit length at x/R = 0.7 (interpolated linearly between stations)" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].load_lag" valueReference="73" description="External lag load per unit length at x/R = 0.7" causality="input" variability="continuous">
+    <ScalarVariable name="station[8].load_lag" valueReference="89" description="External lag load per unit length at x/R = 0.7" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].load_pitch" valueReference="74" description="External pitching moment per unit length about the elastic axis at x/R = 0.7" causality="input" variability="continuous">
+    <ScalarVariable name="station[8].load_pitch" valueReference="90" description="External pitching moment per unit length about the elastic axis at x/R = 0.7" causality="input" variability="continuous">
       <Real unit="N.m/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].load_flap" valueReference="75" description="External flap load per unit length at x/R = 0.8 (interpolated linearly between stations)" causality="input" variability="continuous">
+    <ScalarVariable name="station[9].load_flap" valueReference="91" description="External flap load per unit length at x/R = 0.8 (interpolated linearly between stations)" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].load_lag" valueReference="76" description="External lag load per unit length at x/R = 0.8" causality="input" variability="continuous">
+    <ScalarVariable name="station[9].load_lag" valueReference="92" description="External lag load per unit length at x/R = 0.8" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].load_pitch" valueReference="77" description="External pitching moment per unit length about the elastic axis at x/R = 0.8" causality="input" variability="continuous">
+    <ScalarVariable name="station[9].load_pitch" valueReference="93" description="External pitching moment per unit length about the elastic axis at x/R = 0.8" causality="input" variability="continuous">
       <Real unit="N.m/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].load_flap" valueReference="78" description="External flap load per unit length at x/R = 0.9 (interpolated linearly between stations)" causality="input" variability="continuous">
+    <ScalarVariable name="station[10].load_flap" valueReference="94" description="External flap load per unit length at x/R = 0.9 (interpolated linearly between stations)" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].load_lag" valueReference="79" description="External lag load per unit length at x/R = 0.9" causality="input" variability="continuous">
+    <ScalarVariable name="station[10].load_lag" valueReference="95" description="External lag load per unit length at x/R = 0.9" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].load_pitch" valueReference="80" description="External pitching moment per unit length about the elastic axis at x/R = 0.9" causality="input" variability="continuous">
+    <ScalarVariable name="station[10].load_pitch" valueReference="96" description="External pitching moment per unit length about the elastic axis at x/R = 0.9" causality="input" variability="continuous">
       <Real unit="N.m/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].load_flap" valueReference="81" description="External flap load per unit length at x/R = 1.0 (interpolated linearly between stations)" causality="input" variability="continuous">
+    <ScalarVariable name="station[11].load_flap" valueReference="97" description="External flap load per unit length at x/R = 1.0 (interpolated linearly between stations)" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].load_lag" valueReference="82" description="External lag load per unit length at x/R = 1.0" causality="input" variability="continuous">
+    <ScalarVariable name="station[11].load_lag" valueReference="98" description="External lag load per unit length at x/R = 1.0" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].load_pitch" valueReference="83" description="External pitching moment per unit length about the elastic axis at x/R = 1.0" causality="input" variability="continuous">
+    <ScalarVariable name="station[11].load_pitch" valueReference="99" description="External pitching moment per unit length about the elastic axis at x/R = 1.0" causality="input" variability="continuous">
       <Real unit="N.m/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor.omega" valueReference="84" description="Rotor speed Omega" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rotor.omega" valueReference="100" description="Rotor speed Omega" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor.azimuth" valueReference="85" description="Rotor azimuth psi (not wrapped)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rotor.azimuth" valueReference="101" description="Rotor azimuth psi (not wrapped)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="tip.axial" valueReference="86" description="Elastic axial displacement u of the tip" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip.axial" valueReference="102" description="Elastic axial displacement u of the tip" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tip.lag" valueReference="87" description="Lag deflection v of the tip" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip.lag" valueReference="103" description="Lag deflection v of the tip" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tip.flap" valueReference="88" description="Flap deflection w of the tip" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip.flap" valueReference="104" description="Flap deflection w of the tip" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tip.twist" valueReference="89" description="Elastic twist phi of the tip" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip.twist" valueReference="105" description="Elastic twist phi of the tip" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="root.tension" valueReference="90" description="Tension at the root, from equilibrium of the whole blade" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root.tension" valueReference="106" description="Tension at the root, from equilibrium of the whole blade" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="root.lag_shear" valueReference="91" description="Lag shear force at the root" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root.lag_shear" valueReference="107" description="Lag shear force at the root" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="root.flap_shear" valueReference="92" description="Flap shear force at the root" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root.flap_shear" valueReference="108" description="Flap shear force at the root" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="root.torque" valueReference="93" description="Torque about the elastic axis at the root" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root.torque" valueReference="109" description="Torque about the elastic axis at the root" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="root.flap_moment" valueReference="94" description="Flap bending moment at the root" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root.flap_moment" valueReference="110" description="Flap bending moment at the root" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="root.lag_moment" valueReference="95" description="Lag bending moment at the root" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root.lag_moment" valueReference="111" description="Lag bending moment at the root" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="hub.force_x" valueReference="96" description="Force of the blade on the hub, hub X (aft)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hub.force_x" valueReference="112" description="Force of the blade on the hub, hub X (aft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="hub.force_y" valueReference="97" description="Force of the blade on the hub, hub Y (starboard)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hub.force_y" valueReference="113" description="Force of the blade on the hub, hub Y (starboard)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="hub.force_z" valueReference="98" description="Force of the blade on the hub, hub Z (up)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hub.force_z" valueReference="114" description="Force of the blade on the hub, hub Z (up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="hub.moment_x" valueReference="99" description="Moment of the blade on the hub about its centre, hub X" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hub.moment_x" valueReference="115" description="Moment of the blade on the hub about its centre, hub X" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="hub.moment_y" valueReference="100" description="Moment of the blade on the hub about its centre, hub Y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hub.moment_y" valueReference="116" description="Moment of the blade on the hub about its centre, hub Y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="hub.moment_z" valueReference="101" description="Moment of the blade on the hub about its centre, hub Z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hub.moment_z" valueReference="117" description="Moment of the blade on the hub about its centre, hub Z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.kinetic" valueReference="102" description="Kinetic energy of the blade's absolute motion" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.kinetic" valueReference="118" description="Kinetic energy of the blade's absolute motion" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.strain" valueReference="103" description="Strain energy of the blade" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.strain" valueReference="119" description="Strain energy of the blade" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.rotating_frame" valueReference="104" description="Energy in the rotating frame T2 - T0 + U (conserved at constant speed without damping or loads)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.rotating_frame" valueReference="120" description="Energy in the rotating frame T2 - T0 + U (conserved at constant speed without damping or loads)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].flap" valueReference="105" description="Flap deflection w at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="aero.thrust" valueReference="121" description="Thrust of the whole rotor (rotor.blade_count identical blades)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="aero.torque" valueReference="122" description="Aerodynamic torque of the whole rotor" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="aero.power" valueReference="123" description="Aerodynamic power of the whole rotor" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="aero.CT" valueReference="124" description="Thrust coefficient T / (rho pi R^2 (Omega R)^2)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="aero.CQ" valueReference="125" description="Torque coefficient Q / (rho pi R^2 (Omega R)^2 R)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="aero.inflow_ratio" valueReference="126" description="Uniform inflow ratio lambda" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="station[1].flap" valueReference="127" description="Flap deflection w at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].lag" valueReference="106" description="Lag deflection v at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].lag" valueReference="128" description="Lag deflection v at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].twist" valueReference="107" description="Elastic twist phi at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].twist" valueReference="129" description="Elastic twist phi at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].flap_moment" valueReference="108" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].flap_moment" valueReference="130" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].lag_moment" valueReference="109" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].lag_moment" valueReference="131" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].flap_shear" valueReference="110" description="Flap shear force at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].flap_shear" valueReference="132" description="Flap shear force at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].lag_shear" valueReference="111" description="Lag shear force at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].lag_shear" valueReference="133" description="Lag shear force at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].torque" valueReference="112" description="Torque about the elastic axis at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].torque" valueReference="134" description="Torque about the elastic axis at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].tension" valueReference="113" description="Tension at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].tension" valueReference="135" description="Tension at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].flap_moment_nd" valueReference="114" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].flap_moment_nd" valueReference="136" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].flap_shear_nd" valueReference="115" description="Flap shear / (m Omega^2 R) at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].flap_shear_nd" valueReference="137" description="Flap shear / (m Omega^2 R) at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].lag_moment_nd" valueReference="116" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].lag_moment_nd" valueReference="138" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].lag_shear_nd" valueReference="117" description="Lag shear / (m Omega^2 R) at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].lag_shear_nd" valueReference="139" description="Lag shear / (m Omega^2 R) at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].flap" valueReference="118" description="Flap deflection w at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].aero_lift" valueReference="140" description="Aerodynamic lift per unit length (up) at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[1].aero_drag" valueReference="141" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[1].aero_moment" valueReference="142" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[2].flap" valueReference="143" description="Flap deflection w at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].lag" valueReference="119" description="Lag deflection v at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].lag" valueReference="144" description="Lag deflection v at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].twist" valueReference="120" description="Elastic twist phi at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].twist" valueReference="145" description="Elastic twist phi at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].flap_moment" valueReference="121" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].flap_moment" valueReference="146" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].lag_moment" valueReference="122" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].lag_moment" valueReference="147" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].flap_shear" valueReference="123" description="Flap shear force at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].flap_shear" valueReference="148" description="Flap shear force at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].lag_shear" valueReference="124" description="Lag shear force at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].lag_shear" valueReference="149" description="Lag shear force at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].torque" valueReference="125" description="Torque about the elastic axis at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].torque" valueReference="150" description="Torque about the elastic axis at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].tension" valueReference="126" description="Tension at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].tension" valueReference="151" description="Tension at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].flap_moment_nd" valueReference="127" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].flap_moment_nd" valueReference="152" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].flap_shear_nd" valueReference="128" description="Flap shear / (m Omega^2 R) at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].flap_shear_nd" valueReference="153" description="Flap shear / (m Omega^2 R) at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].lag_moment_nd" valueReference="129" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].lag_moment_nd" valueReference="154" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].lag_shear_nd" valueReference="130" description="Lag shear / (m Omega^2 R) at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].lag_shear_nd" valueReference="155" description="Lag shear / (m Omega^2 R) at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].flap" valueReference="131" description="Flap deflection w at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].aero_lift" valueReference="156" description="Aerodynamic lift per unit length (up) at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[2].aero_drag" valueReference="157" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[2].aero_moment" valueReference="158" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[3].flap" valueReference="159" description="Flap deflection w at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].lag" valueReference="132" description="Lag deflection v at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].lag" valueReference="160" description="Lag deflection v at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].twist" valueReference="133" description="Elastic twist phi at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].twist" valueReference="161" description="Elastic twist phi at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].flap_moment" valueReference="134" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].flap_moment" valueReference="162" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].lag_moment" valueReference="135" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].lag_moment" valueReference="163" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].flap_shear" valueReference="136" description="Flap shear force at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].flap_shear" valueReference="164" description="Flap shear force at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].lag_shear" valueReference="137" description="Lag shear force at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].lag_shear" valueReference="165" description="Lag shear force at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].torque" valueReference="138" description="Torque about the elastic axis at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].torque" valueReference="166" description="Torque about the elastic axis at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].tension" valueReference="139" description="Tension at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].tension" valueReference="167" description="Tension at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].flap_moment_nd" valueReference="140" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].flap_moment_nd" valueReference="168" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].flap_shear_nd" valueReference="141" description="Flap shear / (m Omega^2 R) at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].flap_shear_nd" valueReference="169" description="Flap shear / (m Omega^2 R) at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].lag_moment_nd" valueReference="142" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].lag_moment_nd" valueReference="170" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].lag_shear_nd" valueReference="143" description="Lag shear / (m Omega^2 R) at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].lag_shear_nd" valueReference="171" description="Lag shear / (m Omega^2 R) at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].flap" valueReference="144" description="Flap deflection w at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].aero_lift" valueReference="172" description="Aerodynamic lift per unit length (up) at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[3].aero_drag" valueReference="173" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[3].aero_moment" valueReference="174" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[4].flap" valueReference="175" description="Flap deflection w at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].lag" valueReference="145" description="Lag deflection v at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].lag" valueReference="176" description="Lag deflection v at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].twist" valueReference="146" description="Elastic twist phi at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].twist" valueReference="177" description="Elastic twist phi at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].flap_moment" valueReference="147" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].flap_moment" valueReference="178" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].lag_moment" valueReference="148" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].lag_moment" valueReference="179" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].flap_shear" valueReference="149" description="Flap shear force at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].flap_shear" valueReference="180" description="Flap shear force at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].lag_shear" valueReference="150" description="Lag shear force at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].lag_shear" valueReference="181" description="Lag shear force at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].torque" valueReference="151" description="Torque about the elastic axis at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].torque" valueReference="182" description="Torque about the elastic axis at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].tension" valueReference="152" description="Tension at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].tension" valueReference="183" description="Tension at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].flap_moment_nd" valueReference="153" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].flap_moment_nd" valueReference="184" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].flap_shear_nd" valueReference="154" description="Flap shear / (m Omega^2 R) at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].flap_shear_nd" valueReference="185" description="Flap shear / (m Omega^2 R) at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].lag_moment_nd" valueReference="155" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].lag_moment_nd" valueReference="186" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].lag_shear_nd" valueReference="156" description="Lag shear / (m Omega^2 R) at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].lag_shear_nd" valueReference="187" description="Lag shear / (m Omega^2 R) at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].flap" valueReference="157" description="Flap deflection w at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].aero_lift" valueReference="188" description="Aerodynamic lift per unit length (up) at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[4].aero_drag" valueReference="189" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[4].aero_moment" valueReference="190" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[5].flap" valueReference="191" description="Flap deflection w at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].lag" valueReference="158" description="Lag deflection v at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].lag" valueReference="192" description="Lag deflection v at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].twist" valueReference="159" description="Elastic twist phi at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].twist" valueReference="193" description="Elastic twist phi at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].flap_moment" valueReference="160" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].flap_moment" valueReference="194" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].lag_moment" valueReference="161" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].lag_moment" valueReference="195" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].flap_shear" valueReference="162" description="Flap shear force at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].flap_shear" valueReference="196" description="Flap shear force at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].lag_shear" valueReference="163" description="Lag shear force at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].lag_shear" valueReference="197" description="Lag shear force at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].torque" valueReference="164" description="Torque about the elastic axis at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].torque" valueReference="198" description="Torque about the elastic axis at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].tension" valueReference="165" description="Tension at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].tension" valueReference="199" description="Tension at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].flap_moment_nd" valueReference="166" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].flap_moment_nd" valueReference="200" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].flap_shear_nd" valueReference="167" description="Flap shear / (m Omega^2 R) at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].flap_shear_nd" valueReference="201" description="Flap shear / (m Omega^2 R) at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].lag_moment_nd" valueReference="168" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].lag_moment_nd" valueReference="202" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].lag_shear_nd" valueReference="169" description="Lag shear / (m Omega^2 R) at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].lag_shear_nd" valueReference="203" description="Lag shear / (m Omega^2 R) at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].flap" valueReference="170" description="Flap deflection w at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].aero_lift" valueReference="204" description="Aerodynamic lift per unit length (up) at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[5].aero_drag" valueReference="205" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[5].aero_moment" valueReference="206" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[6].flap" valueReference="207" description="Flap deflection w at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].lag" valueReference="171" description="Lag deflection v at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].lag" valueReference="208" description="Lag deflection v at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].twist" valueReference="172" description="Elastic twist phi at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].twist" valueReference="209" description="Elastic twist phi at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].flap_moment" valueReference="173" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].flap_moment" valueReference="210" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].lag_moment" valueReference="174" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].lag_moment" valueReference="211" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].flap_shear" valueReference="175" description="Flap shear force at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].flap_shear" valueReference="212" description="Flap shear force at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].lag_shear" valueReference="176" description="Lag shear force at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].lag_shear" valueReference="213" description="Lag shear force at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].torque" valueReference="177" description="Torque about the elastic axis at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].torque" valueReference="214" description="Torque about the elastic axis at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].tension" valueReference="178" description="Tension at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].tension" valueReference="215" description="Tension at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].flap_moment_nd" valueReference="179" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].flap_moment_nd" valueReference="216" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].flap_shear_nd" valueReference="180" description="Flap shear / (m Omega^2 R) at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].flap_shear_nd" valueReference="217" description="Flap shear / (m Omega^2 R) at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].lag_moment_nd" valueReference="181" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].lag_moment_nd" valueReference="218" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].lag_shear_nd" valueReference="182" description="Lag shear / (m Omega^2 R) at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].lag_shear_nd" valueReference="219" description="Lag shear / (m Omega^2 R) at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].flap" valueReference="183" description="Flap deflection w at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].aero_lift" valueReference="220" description="Aerodynamic lift per unit length (up) at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[6].aero_drag" valueReference="221" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[6].aero_moment" valueReference="222" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[7].flap" valueReference="223" description="Flap deflection w at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].lag" valueReference="184" description="Lag deflection v at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].lag" valueReference="224" description="Lag deflection v at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].twist" valueReference="185" description="Elastic twist phi at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].twist" valueReference="225" description="Elastic twist phi at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].flap_moment" valueReference="186" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].flap_moment" valueReference="226" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].lag_moment" valueReference="187" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].lag_moment" valueReference="227" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].flap_shear" valueReference="188" description="Flap shear force at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].flap_shear" valueReference="228" description="Flap shear force at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].lag_shear" valueReference="189" description="Lag shear force at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].lag_shear" valueReference="229" description="Lag shear force at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].torque" valueReference="190" description="Torque about the elastic axis at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].torque" valueReference="230" description="Torque about the elastic axis at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].tension" valueReference="191" description="Tension at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].tension" valueReference="231" description="Tension at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].flap_moment_nd" valueReference="192" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].flap_moment_nd" valueReference="232" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].flap_shear_nd" valueReference="193" description="Flap shear / (m Omega^2 R) at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].flap_shear_nd" valueReference="233" description="Flap shear / (m Omega^2 R) at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].lag_moment_nd" valueReference="194" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].lag_moment_nd" valueReference="234" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].lag_shear_nd" valueReference="195" description="Lag shear / (m Omega^2 R) at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].lag_shear_nd" valueReference="235" description="Lag shear / (m Omega^2 R) at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].flap" valueReference="196" description="Flap deflection w at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].aero_lift" valueReference="236" description="Aerodynamic lift per unit length (up) at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[7].aero_drag" valueReference="237" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[7].aero_moment" valueReference="238" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[8].flap" valueReference="239" description="Flap deflection w at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].lag" valueReference="197" description="Lag deflection v at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].lag" valueReference="240" description="Lag deflection v at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].twist" valueReference="198" description="Elastic twist phi at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].twist" valueReference="241" description="Elastic twist phi at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].flap_moment" valueReference="199" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].flap_moment" valueReference="242" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].lag_moment" valueReference="200" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].lag_moment" valueReference="243" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].flap_shear" valueReference="201" description="Flap shear force at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].flap_shear" valueReference="244" description="Flap shear force at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].lag_shear" valueReference="202" description="Lag shear force at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].lag_shear" valueReference="245" description="Lag shear force at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].torque" valueReference="203" description="Torque about the elastic axis at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].torque" valueReference="246" description="Torque about the elastic axis at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].tension" valueReference="204" description="Tension at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].tension" valueReference="247" description="Tension at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].flap_moment_nd" valueReference="205" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].flap_moment_nd" valueReference="248" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].flap_shear_nd" valueReference="206" description="Flap shear / (m Omega^2 R) at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].flap_shear_nd" valueReference="249" description="Flap shear / (m Omega^2 R) at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].lag_moment_nd" valueReference="207" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].lag_moment_nd" valueReference="250" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].lag_shear_nd" valueReference="208" description="Lag shear / (m Omega^2 R) at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].lag_shear_nd" valueReference="251" description="Lag shear / (m Omega^2 R) at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].flap" valueReference="209" description="Flap deflection w at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].aero_lift" valueReference="252" description="Aerodynamic lift per unit length (up) at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[8].aero_drag" valueReference="253" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[8].aero_moment" valueReference="254" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[9].flap" valueReference="255" description="Flap deflection w at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].lag" valueReference="210" description="Lag deflection v at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].lag" valueReference="256" description="Lag deflection v at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].twist" valueReference="211" description="Elastic twist phi at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].twist" valueReference="257" description="Elastic twist phi at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].flap_moment" valueReference="212" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].flap_moment" valueReference="258" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].lag_moment" valueReference="213" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].lag_moment" valueReference="259" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].flap_shear" valueReference="214" description="Flap shear force at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].flap_shear" valueReference="260" description="Flap shear force at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].lag_shear" valueReference="215" description="Lag shear force at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].lag_shear" valueReference="261" description="Lag shear force at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].torque" valueReference="216" description="Torque about the elastic axis at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].torque" valueReference="262" description="Torque about the elastic axis at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].tension" valueReference="217" description="Tension at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].tension" valueReference="263" description="Tension at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].flap_moment_nd" valueReference="218" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].flap_moment_nd" valueReference="264" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].flap_shear_nd" valueReference="219" description="Flap shear / (m Omega^2 R) at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].flap_shear_nd" valueReference="265" description="Flap shear / (m Omega^2 R) at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].lag_moment_nd" valueReference="220" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].lag_moment_nd" valueReference="266" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].lag_shear_nd" valueReference="221" description="Lag shear / (m Omega^2 R) at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].lag_shear_nd" valueReference="267" description="Lag shear / (m Omega^2 R) at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].flap" valueReference="222" description="Flap deflection w at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].aero_lift" valueReference="268" description="Aerodynamic lift per unit length (up) at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[9].aero_drag" valueReference="269" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[9].aero_moment" valueReference="270" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[10].flap" valueReference="271" description="Flap deflection w at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].lag" valueReference="223" description="Lag deflection v at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].lag" valueReference="272" description="Lag deflection v at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].twist" valueReference="224" description="Elastic twist phi at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].twist" valueReference="273" description="Elastic twist phi at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].flap_moment" valueReference="225" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].flap_moment" valueReference="274" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].lag_moment" valueReference="226" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].lag_moment" valueReference="275" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].flap_shear" valueReference="227" description="Flap shear force at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].flap_shear" valueReference="276" description="Flap shear force at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].lag_shear" valueReference="228" description="Lag shear force at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].lag_shear" valueReference="277" description="Lag shear force at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].torque" valueReference="229" description="Torque about the elastic axis at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].torque" valueReference="278" description="Torque about the elastic axis at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].tension" valueReference="230" description="Tension at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].tension" valueReference="279" description="Tension at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].flap_moment_nd" valueReference="231" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].flap_moment_nd" valueReference="280" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].flap_shear_nd" valueReference="232" description="Flap shear / (m Omega^2 R) at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].flap_shear_nd" valueReference="281" description="Flap shear / (m Omega^2 R) at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].lag_moment_nd" valueReference="233" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].lag_moment_nd" valueReference="282" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].lag_shear_nd" valueReference="234" description="Lag shear / (m Omega^2 R) at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].lag_shear_nd" valueReference="283" description="Lag shear / (m Omega^2 R) at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].flap" valueReference="235" description="Flap deflection w at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].aero_lift" valueReference="284" description="Aerodynamic lift per unit length (up) at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[10].aero_drag" valueReference="285" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[10].aero_moment" valueReference="286" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[11].flap" valueReference="287" description="Flap deflection w at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].lag" valueReference="236" description="Lag deflection v at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].lag" valueReference="288" description="Lag deflection v at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].twist" valueReference="237" description="Elastic twist phi at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].twist" valueReference="289" description="Elastic twist phi at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].flap_moment" valueReference="238" description="Flap bending moment, from equilibrium of the part outboard at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].flap_moment" valueReference="290" description="Flap bending moment, from equilibrium of the part outboard at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].lag_moment" valueReference="239" description="Lag bending moment, from equilibrium of the part outboard at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].lag_moment" valueReference="291" description="Lag bending moment, from equilibrium of the part outboard at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].flap_shear" valueReference="240" description="Flap shear force at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].flap_shear" valueReference="292" description="Flap shear force at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].lag_shear" valueReference="241" description="Lag shear force at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].lag_shear" valueReference="293" description="Lag shear force at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].torque" valueReference="242" description="Torque about the elastic axis at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].torque" valueReference="294" description="Torque about the elastic axis at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].tension" valueReference="243" description="Tension at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].tension" valueReference="295" description="Tension at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].flap_moment_nd" valueReference="244" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].flap_moment_nd" valueReference="296" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].flap_shear_nd" valueReference="245" description="Flap shear / (m Omega^2 R) at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].flap_shear_nd" valueReference="297" description="Flap shear / (m Omega^2 R) at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].lag_moment_nd" valueReference="246" description="Lag bending moment / (m Omega^2 R^2) at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].lag_moment_nd" valueReference="298" description="Lag bending moment / (m Omega^2 R^2) at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].lag_shear_nd" valueReference="247" description="Lag shear / (m Omega^2 R) at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].lag_shear_nd" valueReference="299" description="Lag shear / (m Omega^2 R) at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="station[11].aero_lift" valueReference="300" description="Aerodynamic lift per unit length (up) at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[11].aero_drag" valueReference="301" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="station[11].aero_moment" valueReference="302" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m/m"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="85" dependencies="" dependenciesKind=""/>
-      <Unknown index="86" dependencies="" dependenciesKind=""/>
-      <Unknown index="87" dependencies="" dependenciesKind=""/>
-      <Unknown index="88" dependencies="" dependenciesKind=""/>
-      <Unknown index="89" dependencies="" dependenciesKind=""/>
-      <Unknown index="90" dependencies="" dependenciesKind=""/>
-      <Unknown index="91" dependencies="" dependenciesKind=""/>
-      <Unknown index="92" dependencies="" dependenciesKind=""/>
-      <Unknown index="93" dependencies="" dependenciesKind=""/>
-      <Unknown index="94" dependencies="" dependenciesKind=""/>
-      <Unknown index="95" dependencies="" dependenciesKind=""/>
-      <Unknown index="96" dependencies="" dependenciesKind=""/>
-      <Unknown index="97" dependencies="" dependenciesKind=""/>
-      <Unknown index="98" dependencies="" dependenciesKind=""/>
-      <Unknown index="99" dependencies="" dependenciesKind=""/>
-      <Unknown index="100" dependencies="" dependenciesKind=""/>
       <Unknown index="101" dependencies="" dependenciesKind=""/>
       <Unknown index="102" dependencies="" dependenciesKind=""/>
       <Unknown index="103" dependencies="" dependenciesKind=""/>
@@ -1001,6 +1159,61 @@
       <Unknown index="246" dependencies="" dependenciesKind=""/>
       <Unknown index="247" dependencies="" dependenciesKind=""/>
       <Unknown index="248" dependencies="" dependenciesKind=""/>
+      <Unknown index="249" dependencies="" dependenciesKind=""/>
+      <Unknown index="250" dependencies="" dependenciesKind=""/>
+      <Unknown index="251" dependencies="" dependenciesKind=""/>
+      <Unknown index="252" dependencies="" dependenciesKind=""/>
+      <Unknown index="253" dependencies="" dependenciesKind=""/>
+      <Unknown index="254" dependencies="" dependenciesKind=""/>
+      <Unknown index="255" dependencies="" dependenciesKind=""/>
+      <Unknown index="256" dependencies="" dependenciesKind=""/>
+      <Unknown index="257" dependencies="" dependenciesKind=""/>
+      <Unknown index="258" dependencies="" dependenciesKind=""/>
+      <Unknown index="259" dependencies="" dependenciesKind=""/>
+      <Unknown index="260" dependencies="" dependenciesKind=""/>
+      <Unknown index="261" dependencies="" dependenciesKind=""/>
+      <Unknown index="262" dependencies="" dependenciesKind=""/>
+      <Unknown index="263" dependencies="" dependenciesKind=""/>
+      <Unknown index="264" dependencies="" dependenciesKind=""/>
+      <Unknown index="265" dependencies="" dependenciesKind=""/>
+      <Unknown index="266" dependencies="" dependenciesKind=""/>
+      <Unknown index="267" dependencies="" dependenciesKind=""/>
+      <Unknown index="268" dependencies="" dependenciesKind=""/>
+      <Unknown index="269" dependencies="" dependenciesKind=""/>
+      <Unknown index="270" dependencies="" dependenciesKind=""/>
+      <Unknown index="271" dependencies="" dependenciesKind=""/>
+      <Unknown index="272" dependencies="" dependenciesKind=""/>
+      <Unknown index="273" dependencies="" dependenciesKind=""/>
+      <Unknown index="274" dependencies="" dependenciesKind=""/>
+      <Unknown index="275" dependencies="" dependenciesKind=""/>
+      <Unknown index="276" dependencies="" dependenciesKind=""/>
+      <Unknown index="277" dependencies="" dependenciesKind=""/>
+      <Unknown index="278" dependencies="" dependenciesKind=""/>
+      <Unknown index="279" dependencies="" dependenciesKind=""/>
+      <Unknown index="280" dependencies="" dependenciesKind=""/>
+      <Unknown index="281" dependencies="" dependenciesKind=""/>
+      <Unknown index="282" dependencies="" dependenciesKind=""/>
+      <Unknown index="283" dependencies="" dependenciesKind=""/>
+      <Unknown index="284" dependencies="" dependenciesKind=""/>
+      <Unknown index="285" dependencies="" dependenciesKind=""/>
+      <Unknown index="286" dependencies="" dependenciesKind=""/>
+      <Unknown index="287" dependencies="" dependenciesKind=""/>
+      <Unknown index="288" dependencies="" dependenciesKind=""/>
+      <Unknown index="289" dependencies="" dependenciesKind=""/>
+      <Unknown index="290" dependencies="" dependenciesKind=""/>
+      <Unknown index="291" dependencies="" dependenciesKind=""/>
+      <Unknown index="292" dependencies="" dependenciesKind=""/>
+      <Unknown index="293" dependencies="" dependenciesKind=""/>
+      <Unknown index="294" dependencies="" dependenciesKind=""/>
+      <Unknown index="295" dependencies="" dependenciesKind=""/>
+      <Unknown index="296" dependencies="" dependenciesKind=""/>
+      <Unknown index="297" dependencies="" dependenciesKind=""/>
+      <Unknown index="298" dependencies="" dependenciesKind=""/>
+      <Unknown index="299" dependencies="" dependenciesKind=""/>
+      <Unknown index="300" dependencies="" dependenciesKind=""/>
+      <Unknown index="301" dependencies="" dependenciesKind=""/>
+      <Unknown index="302" dependencies="" dependenciesKind=""/>
+      <Unknown index="303" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="30"/>
@@ -1021,22 +1234,6 @@
       <Unknown index="45"/>
       <Unknown index="46"/>
       <Unknown index="47"/>
-      <Unknown index="85"/>
-      <Unknown index="86"/>
-      <Unknown index="87"/>
-      <Unknown index="88"/>
-      <Unknown index="89"/>
-      <Unknown index="90"/>
-      <Unknown index="91"/>
-      <Unknown index="92"/>
-      <Unknown index="93"/>
-      <Unknown index="94"/>
-      <Unknown index="95"/>
-      <Unknown index="96"/>
-      <Unknown index="97"/>
-      <Unknown index="98"/>
-      <Unknown index="99"/>
-      <Unknown index="100"/>
       <Unknown index="101"/>
       <Unknown index="102"/>
       <Unknown index="103"/>
@@ -1185,6 +1382,61 @@
       <Unknown index="246"/>
       <Unknown index="247"/>
       <Unknown index="248"/>
+      <Unknown index="249"/>
+      <Unknown index="250"/>
+      <Unknown index="251"/>
+      <Unknown index="252"/>
+      <Unknown index="253"/>
+      <Unknown index="254"/>
+      <Unknown index="255"/>
+      <Unknown index="256"/>
+      <Unknown index="257"/>
+      <Unknown index="258"/>
+      <Unknown index="259"/>
+      <Unknown index="260"/>
+      <Unknown index="261"/>
+      <Unknown index="262"/>
+      <Unknown index="263"/>
+      <Unknown index="264"/>
+      <Unknown index="265"/>
+      <Unknown index="266"/>
+      <Unknown index="267"/>
+      <Unknown index="268"/>
+      <Unknown index="269"/>
+      <Unknown index="270"/>
+      <Unknown index="271"/>
+      <Unknown index="272"/>
+      <Unknown index="273"/>
+      <Unknown index="274"/>
+      <Unknown index="275"/>
+      <Unknown index="276"/>
+      <Unknown index="277"/>
+      <Unknown index="278"/>
+      <Unknown index="279"/>
+      <Unknown index="280"/>
+      <Unknown index="281"/>
+      <Unknown index="282"/>
+      <Unknown index="283"/>
+      <Unknown index="284"/>
+      <Unknown index="285"/>
+      <Unknown index="286"/>
+      <Unknown index="287"/>
+      <Unknown index="288"/>
+      <Unknown index="289"/>
+      <Unknown index="290"/>
+      <Unknown index="291"/>
+      <Unknown index="292"/>
+      <Unknown index="293"/>
+      <Unknown index="294"/>
+      <Unknown index="295"/>
+      <Unknown index="296"/>
+      <Unknown index="297"/>
+      <Unknown index="298"/>
+      <Unknown index="299"/>
+      <Unknown index="300"/>
+      <Unknown index="301"/>
+      <Unknown index="302"/>
+      <Unknown index="303"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -4,12 +4,12 @@
 //!
 //! Glue only: the variable table (FMU.md names) and the mapping of values to the physics.
 
-use crate::blade::loads::Station;
+use crate::blade::aero::MAX_CONTROL_ANGLE;
+use crate::blade::{AeroConfig, Mode, ModeKind, PitchControls};
 use crate::blade::{
     BladeConfig, BladeError, BladeInputs, BladeModel, BladeOutputs, BladeState, ExternalLoads,
     RotorSpeed, STATION_COUNT, SectionProperties, SolverSettings, SpinUp,
 };
-use crate::blade::{Mode, ModeKind};
 use crate::fmi::logging::Logger;
 use crate::fmi::model::{DefaultExperiment, Model, ModelInfo, StepError, Values};
 use crate::fmi::serialization::{StateReader, StateWriter};
@@ -61,8 +61,8 @@ pub const MODE_COUNT: usize = 6;
 
 /// Reads one output from the blade's outputs.
 type ScalarOutput = fn(&BladeOutputs) -> f64;
-/// Reads one output of a station.
-type StationOutput = fn(&Station) -> f64;
+/// Reads one output of station k (0-based).
+type StationOutput = fn(&BladeOutputs, usize) -> f64;
 
 /// The value references of the table, built together with it (see [`table`]).
 #[derive(Clone, Debug, Default)]
@@ -97,6 +97,19 @@ pub struct Refs {
     rho_inf: u32,
     newton_tolerance: u32,
     modes_rotor_speed: u32,
+    aero_enabled: u32,
+    air_density: u32,
+    lift_slope: u32,
+    drag_coefficient: u32,
+    drag_coefficient_1: u32,
+    drag_coefficient_2: u32,
+    ac_offset: u32,
+    tip_loss: u32,
+    inflow_time_constant: u32,
+    blade_count: u32,
+    hh_amplitude: u32,
+    hh_harmonic: u32,
+    hh_phase: u32,
     /// `mode[k].frequency`, `.damping_ratio`, `.kind` (calculated parameters).
     modes: [[u32; 3]; MODE_COUNT],
     // inputs
@@ -104,6 +117,9 @@ pub struct Refs {
     omega_dot_input: u32,
     tip_force_flap: u32,
     tip_force_lag: u32,
+    collective: u32,
+    cyclic_cos: u32,
+    cyclic_sin: u32,
     station_load: [[u32; 3]; STATION_COUNT],
     // outputs
     scalar_outputs: Vec<(u32, ScalarOutput)>,
@@ -358,7 +374,7 @@ pub fn table() -> (Vec<Variable>, Refs) {
         .range(Some(1e-12), Some(0.5)),
     );
     r.modes_rotor_speed = b.add(
-        real_param("modes.rotor_speed", "rad/s", 206.0, pos, "Rotor speed at which the mode[k] natural frequencies are computed (linearization about the static equilibrium)")
+        real_param("modes.rotor_speed", "rad/s", 206.0, pos, "Rotor speed at which the mode[k] frequencies and damping ratios are computed (linearization about the static equilibrium at the start's collective, with the aerodynamics when on)")
             .range(pos, Some(1e4)),
     );
     for k in 0..MODE_COUNT {
@@ -386,6 +402,119 @@ pub fn table() -> (Vec<Variable>, Refs) {
             )),
         ];
     }
+
+    let a = AeroConfig::default();
+    r.aero_enabled = b.add(
+        Variable::boolean(
+            "aero.enabled",
+            Kind::FixedParameter,
+            "Quasi-steady hover aerodynamics (strip theory, uniform dynamic inflow) on",
+        )
+        .start(a.enabled),
+    );
+    r.air_density = b.add(
+        real_param(
+            "aero.air_density",
+            "kg/m3",
+            a.air_density,
+            pos,
+            "Air density rho",
+        )
+        .range(pos, Some(100.0)),
+    );
+    r.lift_slope = b.add(
+        real_param(
+            "aero.lift_slope",
+            "1/rad",
+            a.lift_slope,
+            pos,
+            "Lift-curve slope a of the section (thin airfoil: 2 pi)",
+        )
+        .range(pos, Some(20.0)),
+    );
+    r.drag_coefficient = b.add(
+        real_param(
+            "aero.drag_coefficient",
+            "",
+            a.drag_coefficient,
+            pos,
+            "Profile drag coefficient cd0",
+        )
+        .range(pos, Some(1.0)),
+    );
+    r.drag_coefficient_1 = b.add(
+        Variable::real(
+            "aero.drag_coefficient_1",
+            Kind::FixedParameter,
+            "1/rad",
+            "Linear profile drag term cd1 (cd = cd0 + cd1 alpha + cd2 alpha^2)",
+        )
+        .start(a.drag_coefficient_1)
+        .range(Some(-10.0), Some(10.0)),
+    );
+    r.drag_coefficient_2 = b.add(
+        real_param(
+            "aero.drag_coefficient_2",
+            "",
+            a.drag_coefficient_2,
+            pos,
+            "Quadratic profile drag term cd2, 1/rad^2",
+        )
+        .range(pos, Some(100.0)),
+    );
+    r.ac_offset = b.add(
+        Variable::real(
+            "aero.ac_offset",
+            Kind::FixedParameter,
+            "m",
+            "Aerodynamic centre ahead of the elastic axis (at most one chord either way)",
+        )
+        .start(a.ac_offset)
+        .range(Some(-1.0), Some(1.0)),
+    );
+    r.tip_loss = b.add(
+        Variable::boolean(
+            "aero.tip_loss",
+            Kind::FixedParameter,
+            "Prandtl tip-loss factor on lift and induced drag",
+        )
+        .start(a.tip_loss),
+    );
+    r.inflow_time_constant = b.add(
+        real_param(
+            "aero.inflow_time_constant",
+            "s",
+            a.inflow_time_constant,
+            pos,
+            "Time constant of the first-order uniform inflow (0: quasi-steady momentum inflow)",
+        )
+        .range(pos, Some(10.0)),
+    );
+    r.blade_count = b.add(
+        Variable::integer("rotor.blade_count", Kind::FixedParameter, "Blades of the rotor: solidity and the thrust the momentum inflow sees (the FMU simulates one blade)")
+            .start(a.blade_count as i32)
+            .range(Some(1.0), Some(12.0)),
+    );
+    r.hh_amplitude = b.add(Variable::real("aero.hh_amplitude", Kind::FixedParameter, "N/m", "Higher-harmonic flap load at the tip, A (x/R)^2 cos(N psi + phase): stands for the N/rev vibratory loads").start(a.hh_amplitude).range(Some(-1e5), Some(1e5)));
+    r.hh_harmonic = b.add(
+        Variable::integer(
+            "aero.hh_harmonic",
+            Kind::FixedParameter,
+            "Harmonic number N (per rev) of the higher-harmonic load",
+        )
+        .start(a.hh_harmonic as i32)
+        .range(Some(1.0), Some(64.0)),
+    );
+    r.hh_phase = b.add(
+        Variable::real(
+            "aero.hh_phase",
+            Kind::FixedParameter,
+            "rad",
+            "Phase of the higher-harmonic load",
+        )
+        .start(a.hh_phase)
+        .range(Some(-100.0), Some(100.0)),
+    );
 
     r.omega_input = b.add(
         Variable::real(
@@ -423,6 +552,23 @@ pub fn table() -> (Vec<Variable>, Refs) {
         )
         .start(0.0),
     );
+    let control = |name: &str, desc: &str| {
+        Variable::real(name, Kind::Input, "rad", desc)
+            .start(0.0)
+            .range(Some(-MAX_CONTROL_ANGLE), Some(MAX_CONTROL_ANGLE))
+    };
+    r.collective = b.add(control(
+        "control.collective",
+        "Collective pitch theta0 from the swashplate",
+    ));
+    r.cyclic_cos = b.add(control(
+        "control.cyclic_cos",
+        "Cyclic pitch theta1c (multiplies cos psi)",
+    ));
+    r.cyclic_sin = b.add(control(
+        "control.cyclic_sin",
+        "Cyclic pitch theta1s (multiplies sin psi)",
+    ));
     for k in 0..STATION_COUNT {
         let n = k + 1;
         let x = k as f64 / 10.0;
@@ -433,7 +579,7 @@ pub fn table() -> (Vec<Variable>, Refs) {
         ];
     }
 
-    let scalars: [(&str, &'static str, &str, ScalarOutput); 21] = [
+    let scalars: [(&str, &'static str, &str, ScalarOutput); 27] = [
         ("rotor.omega", "rad/s", "Rotor speed Omega", |o| o.omega),
         (
             "rotor.azimuth",
@@ -538,53 +684,113 @@ pub fn table() -> (Vec<Variable>, Refs) {
             "Energy in the rotating frame T2 - T0 + U (conserved at constant speed without damping or loads)",
             |o| o.energy.rotating_frame,
         ),
+        (
+            "aero.thrust",
+            "N",
+            "Thrust of the whole rotor (rotor.blade_count identical blades)",
+            |o| o.aero.thrust,
+        ),
+        (
+            "aero.torque",
+            "N.m",
+            "Aerodynamic torque of the whole rotor",
+            |o| o.aero.torque,
+        ),
+        (
+            "aero.power",
+            "W",
+            "Aerodynamic power of the whole rotor",
+            |o| o.aero.power,
+        ),
+        (
+            "aero.CT",
+            "",
+            "Thrust coefficient T / (rho pi R^2 (Omega R)^2)",
+            |o| o.aero.ct,
+        ),
+        (
+            "aero.CQ",
+            "",
+            "Torque coefficient Q / (rho pi R^2 (Omega R)^2 R)",
+            |o| o.aero.cq,
+        ),
+        (
+            "aero.inflow_ratio",
+            "",
+            "Uniform inflow ratio lambda",
+            |o| o.aero.inflow_ratio,
+        ),
     ];
     for (name, unit, desc, f) in scalars {
         let vr = b.add(Variable::real(name, Kind::Output, unit, desc));
         r.scalar_outputs.push((vr, f));
     }
-    let per_station: [(&str, &'static str, &str, StationOutput); 13] = [
-        ("flap", "m", "Flap deflection w", |s| s.flap),
-        ("lag", "m", "Lag deflection v", |s| s.lag),
-        ("twist", "rad", "Elastic twist phi", |s| s.twist),
+    let per_station: [(&str, &'static str, &str, StationOutput); 16] = [
+        ("flap", "m", "Flap deflection w", |o, k| o.stations[k].flap),
+        ("lag", "m", "Lag deflection v", |o, k| o.stations[k].lag),
+        ("twist", "rad", "Elastic twist phi", |o, k| {
+            o.stations[k].twist
+        }),
         (
             "flap_moment",
             "N.m",
             "Flap bending moment, from equilibrium of the part outboard",
-            |s| s.loads.flap_moment,
+            |o, k| o.stations[k].loads.flap_moment,
         ),
         (
             "lag_moment",
             "N.m",
             "Lag bending moment, from equilibrium of the part outboard",
-            |s| s.loads.lag_moment,
+            |o, k| o.stations[k].loads.lag_moment,
         ),
-        ("flap_shear", "N", "Flap shear force", |s| {
-            s.loads.flap_shear
+        ("flap_shear", "N", "Flap shear force", |o, k| {
+            o.stations[k].loads.flap_shear
         }),
-        ("lag_shear", "N", "Lag shear force", |s| s.loads.lag_shear),
-        ("torque", "N.m", "Torque about the elastic axis", |s| {
-            s.loads.torque
+        ("lag_shear", "N", "Lag shear force", |o, k| {
+            o.stations[k].loads.lag_shear
         }),
-        ("tension", "N", "Tension", |s| s.loads.tension),
+        ("torque", "N.m", "Torque about the elastic axis", |o, k| {
+            o.stations[k].loads.torque
+        }),
+        ("tension", "N", "Tension", |o, k| {
+            o.stations[k].loads.tension
+        }),
         (
             "flap_moment_nd",
             "",
             "Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4",
-            |s| s.flap_moment_nd,
+            |o, k| o.stations[k].flap_moment_nd,
         ),
-        ("flap_shear_nd", "", "Flap shear / (m Omega^2 R)", |s| {
-            s.flap_shear_nd
+        ("flap_shear_nd", "", "Flap shear / (m Omega^2 R)", |o, k| {
+            o.stations[k].flap_shear_nd
         }),
         (
             "lag_moment_nd",
             "",
             "Lag bending moment / (m Omega^2 R^2)",
-            |s| s.lag_moment_nd,
+            |o, k| o.stations[k].lag_moment_nd,
         ),
-        ("lag_shear_nd", "", "Lag shear / (m Omega^2 R)", |s| {
-            s.lag_shear_nd
+        ("lag_shear_nd", "", "Lag shear / (m Omega^2 R)", |o, k| {
+            o.stations[k].lag_shear_nd
         }),
+        (
+            "aero_lift",
+            "N/m",
+            "Aerodynamic lift per unit length (up)",
+            |o, k| o.aero.stations[k].lift,
+        ),
+        (
+            "aero_drag",
+            "N/m",
+            "Aerodynamic in-plane force per unit length, profile plus induced drag (aft)",
+            |o, k| o.aero.stations[k].drag,
+        ),
+        (
+            "aero_moment",
+            "N.m/m",
+            "Aerodynamic pitching moment per unit length about the elastic axis (nose up)",
+            |o, k| o.aero.stations[k].moment,
+        ),
     ];
     for k in 0..STATION_COUNT {
         let x = k as f64 / 10.0;
@@ -664,15 +870,48 @@ fn config(values: &Values, r: &Refs) -> BladeConfig {
     }
 }
 
+fn aero_config(values: &Values, r: &Refs) -> AeroConfig {
+    let v = |vr: u32| values.real(vr);
+    AeroConfig {
+        enabled: values.boolean(r.aero_enabled),
+        air_density: v(r.air_density),
+        lift_slope: v(r.lift_slope),
+        drag_coefficient: v(r.drag_coefficient),
+        drag_coefficient_1: v(r.drag_coefficient_1),
+        drag_coefficient_2: v(r.drag_coefficient_2),
+        ac_offset: v(r.ac_offset),
+        tip_loss: values.boolean(r.tip_loss),
+        inflow_time_constant: v(r.inflow_time_constant),
+        blade_count: values.integer(r.blade_count).max(1) as usize,
+        hh_amplitude: v(r.hh_amplitude),
+        hh_harmonic: values.integer(r.hh_harmonic).max(1) as usize,
+        hh_phase: v(r.hh_phase),
+    }
+}
+
+/// The swashplate's pitch controls from the inputs.
+fn controls(values: &Values, r: &Refs) -> PitchControls {
+    PitchControls {
+        collective: values.real(r.collective),
+        cyclic_cos: values.real(r.cyclic_cos),
+        cyclic_sin: values.real(r.cyclic_sin),
+    }
+}
+
 impl RotorBlade {
     /// The model with its parameters, before any initial state.
     fn build(values: &Values) -> Result<Self, String> {
         let refs = table().1;
-        let blade = BladeModel::new(config(values, &refs)).map_err(|e| e.to_string())?;
+        let mut blade = BladeModel::with_aero(config(values, &refs), aero_config(values, &refs))
+            .map_err(|e| e.to_string())?;
+        let controls = controls(values, &refs);
+        blade.set_controls(controls).map_err(|e| e.to_string())?;
         let omega = values.real(refs.modes_rotor_speed);
-        let modes = blade.modes(omega, MODE_COUNT).map_err(|e| {
-            format!("the modes at modes.rotor_speed = {omega} rad/s could not be computed: {e}")
-        })?;
+        let modes = blade
+            .modes_at(omega, controls.collective, MODE_COUNT)
+            .map_err(|e| {
+                format!("the modes at modes.rotor_speed = {omega} rad/s could not be computed: {e}")
+            })?;
         Ok(RotorBlade {
             blade,
             modes,
@@ -787,7 +1026,7 @@ impl Model for RotorBlade {
         }
         for (k, fields) in self.refs.station_outputs.iter().enumerate() {
             for (vr, f) in fields {
-                values.set_real(*vr, f(&o.stations[k]));
+                values.set_real(*vr, f(&o, k));
             }
         }
     }
@@ -800,6 +1039,9 @@ impl Model for RotorBlade {
         log: &mut Logger,
     ) -> Result<(), StepError> {
         let inputs = self.inputs(values);
+        self.blade
+            .set_controls(controls(values, &self.refs))
+            .map_err(step_error)?;
         let report = self.blade.step(time, step, &inputs).map_err(step_error)?;
         if log.enabled("logSolver") {
             log.debug(
@@ -834,6 +1076,8 @@ impl Model for RotorBlade {
         w.f64s(&l.station_flap);
         w.f64s(&l.station_lag);
         w.f64s(&l.station_pitch);
+        let c = self.blade.controls();
+        w.f64s(&[c.collective, c.cyclic_cos, c.cyclic_sin]);
         let state = self.blade.state().to_vec();
         w.u32(state.len() as u32);
         w.f64s(&state);
@@ -861,6 +1105,7 @@ impl Model for RotorBlade {
         loads.station_flap.copy_from_slice(&r.f64s(STATION_COUNT)?);
         loads.station_lag.copy_from_slice(&r.f64s(STATION_COUNT)?);
         loads.station_pitch.copy_from_slice(&r.f64s(STATION_COUNT)?);
+        let c = r.f64s(3)?;
         let n = r.u32()? as usize;
         let flat = r.f64s(n)?;
         let state =
@@ -871,6 +1116,14 @@ impl Model for RotorBlade {
             pitch: [p[0], p[1], p[2]],
             loads,
         });
+        model
+            .blade
+            .restore_controls(PitchControls {
+                collective: c[0],
+                cyclic_cos: c[1],
+                cyclic_sin: c[2],
+            })
+            .map_err(|e| e.to_string())?;
         Ok(model)
     }
 }
