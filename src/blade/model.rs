@@ -51,6 +51,11 @@ pub const DOF_PER_NODE: usize = 8;
 pub const DEFAULT_ELEMENTS: usize = 10;
 /// How many times a failing substep may be halved before the failure is reported.
 const MAX_SPLITS: usize = 5;
+/// Relative difference of step lengths below which the iteration matrix is reused.
+const DT_REUSE_TOLERANCE: f64 = 1e-9;
+/// A substep ending this close to the spin-up schedule's end (as a fraction of `solver.step`)
+/// ends at it (so that no sliver of a substep is left).
+const BREAKPOINT_SNAP: f64 = 1e-6;
 /// Default tip-to-root element length ratio.
 pub const DEFAULT_MESH_GRADING: f64 = 8.0;
 /// Standard gravity, m/s^2: the force scale of the Newton tolerance (`m R g`).
@@ -874,6 +879,9 @@ pub struct BladeModel {
     mass0: BandMatrix,
     /// Its diagonal, for the Newton error measure.
     mass_diag: Vec<f64>,
+    /// The diagonal of the iteration matrix in use (before factorization): the Newton error
+    /// measure.
+    iteration_diag: Vec<f64>,
     refreshes: usize,
     halvings: usize,
 }
@@ -917,6 +925,7 @@ impl BladeModel {
         Ok(Self {
             mass0,
             mass_diag,
+            iteration_diag: vec![0.0; n],
             coeffs: GenAlpha::new(config.solver.rho_inf),
             iteration: BandMatrix::new(n, 15, 15),
             iteration_anchor: None,
@@ -1185,13 +1194,14 @@ impl BladeModel {
         };
         let start_refreshes = self.refreshes;
         let start_halvings = self.halvings;
+        let breakpoint = self.schedule_breakpoint();
         for i in 0..n_sub {
             let t1 = if i + 1 == n_sub {
                 t0 + h
             } else {
                 t0 + (i + 1) as f64 * dt
             };
-            match self.advance(t1, dt, t0, 0) {
+            match self.advance_across(t1, t0, breakpoint) {
                 Ok(k) => report.newton_iterations += k,
                 Err(e) => {
                     std::mem::swap(&mut self.state, &mut self.backup);
@@ -1202,6 +1212,60 @@ impl BladeModel {
         report.tangent_refreshes = self.refreshes - start_refreshes;
         report.halvings = self.halvings - start_halvings;
         Ok(report)
+    }
+
+    /// The end of the spin-up schedule (where the angular acceleration drops to zero), if the
+    /// rotor speed follows it.
+    fn schedule_breakpoint(&self) -> Option<f64> {
+        match self.inputs.rotor {
+            RotorSpeed::Schedule(s) if s.duration > 0.0 && s.acceleration != 0.0 => {
+                Some(s.duration)
+            }
+            _ => None,
+        }
+    }
+
+    /// Advances from the state's time to `t1`, located at the schedule's `breakpoint`: a
+    /// substep across it is split there; the substep ending at it (to a few ulps of the
+    /// communication points, `BREAKPOINT_SNAP` of the solver step) sees the angular
+    /// acceleration's left limit and is followed by the acceleration jump (as for an input
+    /// change), so which step removes the Euler load does not depend on the round-off of the
+    /// communication points, and the kink costs no order of accuracy.
+    fn advance_across(
+        &mut self,
+        t1: f64,
+        t_start: f64,
+        breakpoint: Option<f64>,
+    ) -> Result<usize, BladeError> {
+        let ta = self.state.time;
+        let Some(tb) = breakpoint else {
+            return self.advance(t1, t1 - ta, t_start, 0, false);
+        };
+        let snap = BREAKPOINT_SNAP * self.config.solver.step;
+        if t1 < tb - snap || ta >= tb - snap {
+            // Entirely before (left limit at the end too) or after the breakpoint.
+            return self.advance(t1, t1 - ta, t_start, 0, false);
+        }
+        let mut k = 0;
+        let at_end = t1 <= tb + snap;
+        let t_mid = if at_end { t1 } else { tb };
+        k += self.advance(t_mid, t_mid - ta, t_start, 0, true)?;
+        // The right limit: past the schedule's end the angular acceleration is zero.
+        let inputs = self.inputs;
+        let (w, _) = self.hub_at(&inputs, self.state.time, t_start);
+        let drive = self.drive_at(
+            self.state.azimuth,
+            w,
+            0.0,
+            &inputs,
+            &self.controls,
+            self.state.inflow,
+        );
+        self.acceleration_jump(drive)?;
+        if !at_end {
+            k += self.advance(t1, t1 - tb, t_start, 0, false)?;
+        }
+        Ok(k)
     }
 
     /// Takes new inputs at a communication point. When they change the loads or the hub
@@ -1217,10 +1281,16 @@ impl BladeModel {
         if !changed {
             return Ok(());
         }
-        // The convergence rate is not known across a jump.
-        self.state.newton_eta = 1.0;
         self.structure
             .external_forces(&inputs.loads, &mut self.f_ext);
+        self.acceleration_jump(new_drive)
+    }
+
+    /// Shifts `q''` (and `a` with it) by `M0^-1` times the imbalance of the equation of motion
+    /// at the state with the drive `new_drive` and the loads in `f_ext`.
+    fn acceleration_jump(&mut self, new_drive: Drive) -> Result<(), BladeError> {
+        // The convergence rate is not known across a jump.
+        self.state.newton_eta = 1.0;
         let n = self.structure.ndof;
         let hh = self.structure.hh_factor(self.state.azimuth);
         let w = &mut self.work;
@@ -1272,6 +1342,9 @@ impl BladeModel {
             if self.structure.fixed[i] {
                 band.fix(i);
             }
+            // Not below the inertia's (the matrix of a stiffness-softened iterate may have a
+            // small diagonal); the fixed rows' are 1 and their corrections 0.
+            self.iteration_diag[i] = band.get(i, i).abs().max(self.mass_diag[i] / bp);
         }
         band.factor().map_err(|_| BladeError::Singular {
             time: self.state.time,
@@ -1303,27 +1376,41 @@ impl BladeModel {
         dt: f64,
         t_start: f64,
         depth: usize,
+        left_limit: bool,
     ) -> Result<usize, BladeError> {
-        match self.substep(t1, dt, t_start) {
+        match self.substep(t1, dt, t_start, left_limit) {
             Ok(k) => Ok(k),
-            Err(e @ (BladeError::NewtonFailure { .. } | BladeError::NonFinite { .. }))
-                if depth < MAX_SPLITS =>
-            {
+            Err(
+                e @ (BladeError::NewtonFailure { .. }
+                | BladeError::NonFinite { .. }
+                | BladeError::Singular { .. }),
+            ) if depth < MAX_SPLITS => {
                 let _ = e;
                 self.halvings += 1;
                 let t_mid = self.state.time + 0.5 * dt;
-                let k1 = self.advance(t_mid, 0.5 * dt, t_start, depth + 1)?;
-                let k2 = self.advance(t1, 0.5 * dt, t_start, depth + 1)?;
+                let k1 = self.advance(t_mid, 0.5 * dt, t_start, depth + 1, false)?;
+                let k2 = self.advance(t1, 0.5 * dt, t_start, depth + 1, left_limit)?;
                 Ok(k1 + k2)
             }
             Err(e) => Err(e),
         }
     }
 
-    fn substep(&mut self, t1: f64, dt: f64, t_start: f64) -> Result<usize, BladeError> {
+    /// One substep to `t1`; `left_limit`: it ends at the schedule's breakpoint, where the
+    /// angular acceleration takes its value from before.
+    fn substep(
+        &mut self,
+        t1: f64,
+        dt: f64,
+        t_start: f64,
+        left_limit: bool,
+    ) -> Result<usize, BladeError> {
         let inputs = self.inputs;
         let n = self.structure.ndof;
-        let (w1, wd1) = self.hub_at(&inputs, t1, t_start);
+        let (w1, mut wd1) = self.hub_at(&inputs, t1, t_start);
+        if let (true, RotorSpeed::Schedule(s)) = (left_limit, inputs.rotor) {
+            wd1 = s.acceleration;
+        }
         let psi1 = match inputs.rotor {
             RotorSpeed::Schedule(s) => s.at(t1).0,
             RotorSpeed::Input { .. } => {
@@ -1345,7 +1432,9 @@ impl BladeModel {
         let needs_refresh = match &self.state.anchor {
             None => true,
             Some(a) => {
-                a.dt != dt
+                // Relative: step lengths that differ by rounding (t = k h, integer
+                // nanoseconds) reuse the matrix; a function of the state and the step only.
+                (a.dt - dt).abs() > DT_REUSE_TOLERANCE * dt
                     || self.state.newton_theta > 0.3
                     || self.speed_drift(&a.drive, &drive, dt) > self.config.solver.tangent_refresh
             }
@@ -1458,6 +1547,9 @@ impl BladeModel {
             .max(self.structure.rounding_floor(drive, f_ext_max));
         let inv_tol = 1.0 / tol_force;
         let mut prev: Option<f64> = None;
+        // Whether the matrix was just rebuilt (the rate across a rebuild is not a contraction
+        // factor of one matrix: it only checks for divergence).
+        let mut rebuilt = false;
         for k in 1..=max_it {
             let w = &mut self.work;
             self.structure.forces(drive, &w.q, &w.qd, &w.qdd, &mut w.r);
@@ -1479,16 +1571,41 @@ impl BladeModel {
                 w.q[i] += dq;
                 w.qd[i] += dq * (gp / bp);
                 w.qdd[i] += dq / bp;
-                err = err.max((dq * self.mass_diag[i] * self.inv_units[i]).abs());
+                err = err.max((dq * self.iteration_diag[i] * self.inv_units[i]).abs());
             }
-            // The error is that of the inertial loads: |dq''_i| M_ii, against the tolerance.
-            err *= inv_tol / bp;
+            // The error is that of the loads the correction removes, |S_ii dq_i| (inertial
+            // M_ii dq''_i plus elastic K_ii dq_i), against the tolerance: the inertial part alone
+            // would accept errors in the modes the step does not resolve (K_ii beta' >> M_ii,
+            // axial and high bending modes) that come back as spurious loads in the next step.
+            err *= inv_tol;
             if !err.is_finite() {
                 return Err(BladeError::NonFinite { time: t1 });
+            }
+            if rebuilt {
+                rebuilt = false;
+                let pe = prev.unwrap_or(f64::INFINITY);
+                if err >= pe {
+                    return Err(BladeError::NewtonFailure {
+                        time: t1,
+                        iterations: k,
+                        error: err,
+                    });
+                }
+                prev = None;
             }
             if let Some(pe) = prev {
                 let theta = if pe > 0.0 { err / pe } else { 0.0 };
                 self.state.newton_theta = theta;
+                if theta >= 1.0 {
+                    // Diverging: a matrix rebuilt at this iterate would only carry the
+                    // divergence on (and can come out non-finite). The caller retries with a
+                    // matrix from the predictor, then with halved substeps.
+                    return Err(BladeError::NewtonFailure {
+                        time: t1,
+                        iterations: k,
+                        error: err,
+                    });
+                }
                 if theta > 0.5 && rebuilds_left > 0 {
                     // Converging slowly: rebuild the matrix at the current iterate (full
                     // Newton step from here on), deterministic in the state.
@@ -1502,16 +1619,12 @@ impl BladeModel {
                     };
                     self.build_iteration(&anchor)?;
                     self.state.anchor = Some(anchor);
-                    prev = None;
+                    // The next correction (the first with the new matrix) must still be
+                    // smaller than this one, or the iteration is diverging.
+                    prev = Some(err);
+                    rebuilt = true;
                     eta = 1.0;
                     continue;
-                }
-                if theta >= 1.0 {
-                    return Err(BladeError::NewtonFailure {
-                        time: t1,
-                        iterations: k,
-                        error: err,
-                    });
                 }
                 eta = theta / (1.0 - theta);
             }
@@ -1536,6 +1649,7 @@ impl BladeModel {
 #[allow(clippy::field_reassign_with_default)] // configs read best as default + changes
 mod tests {
     use super::*;
+    use crate::blade::aero::{AeroConfig, PitchControls};
     use crate::blade::testing::uniform_config;
 
     fn held(omega: f64) -> BladeInputs {
@@ -1944,6 +2058,157 @@ mod tests {
                 .iter()
                 .all(|s| s.loads.flap_moment.is_finite() && s.flap_moment_nd.is_finite())
         );
+    }
+
+    /// Runs `t_end` s in 10 ms communication steps (as fmpy's output interval) at the default
+    /// 1 ms step; every output finite. Returns the substep halvings.
+    fn run_finite(m: &mut BladeModel, inputs: &BladeInputs, t_end: f64) -> usize {
+        let mut halvings = 0;
+        let steps = (t_end / 0.01).round() as usize;
+        for k in 0..steps {
+            let r = m
+                .step(k as f64 * 0.01, 0.01, inputs)
+                .unwrap_or_else(|e| panic!("step {k}: {e}"));
+            halvings += r.halvings;
+            let o = m.outputs();
+            assert!(
+                o.tip.flap.is_finite()
+                    && o.tip.lag.is_finite()
+                    && o.tip.axial.is_finite()
+                    && o.root.flap_moment.is_finite(),
+                "non-finite outputs at {} s",
+                o.time
+            );
+        }
+        halvings
+    }
+
+    /// Regression (fmi2Discard "singular iteration matrix" at t = 1 ms): a tip flap force on
+    /// the undeformed blade started at full speed (every unresolved mode rings) runs at the
+    /// default 1 ms step. Newton no longer rebuilds its matrix at a diverging iterate, and the
+    /// substep halving also retries singular matrices.
+    #[test]
+    fn flap_from_undeformed_start_at_full_speed_runs() {
+        let mut m = BladeModel::new(BladeConfig::default()).unwrap();
+        let mut inputs = held(206.0);
+        inputs.loads.tip_flap = 1.0;
+        m.initialize(0.0, &inputs).unwrap();
+        let halvings = run_finite(&mut m, &inputs, 0.5);
+        let o = m.outputs();
+        println!("halvings {halvings}, tip {:?}", o.tip);
+        // Mean centrifugal elongation ~ 7e-4 m at 206 rad/s; the axial mode rings about it.
+        assert!(o.tip.axial > 0.0 && o.tip.axial < 2e-3);
+    }
+
+    /// Regression (fmi2Discard at 0.107 s): the seed start-up with gravity, from the undeformed
+    /// blade (it droops ~0.1 m at rest), at the default step and tolerance, through the first
+    /// 1.5 s; and it agrees with a run at a tight Newton tolerance (which always ran), so the
+    /// accepted iterates do not carry errors in the unresolved modes.
+    #[test]
+    fn seed_start_up_with_gravity_runs_and_matches_tight_tolerance() {
+        let run = |tol: f64| {
+            let mut cfg = BladeConfig::default();
+            cfg.gravity = 9.81;
+            cfg.solver.newton_tolerance = tol;
+            let mut m = BladeModel::new(cfg).unwrap();
+            let inputs = BladeInputs::default();
+            m.initialize(0.0, &inputs).unwrap();
+            let halvings = run_finite(&mut m, &inputs, 1.5);
+            (m.outputs().tip, halvings)
+        };
+        let (a, ha) = run(1e-4);
+        let (b, _) = run(1e-8);
+        println!("default tol: {a:?} ({ha} halvings); tight: {b:?}");
+        assert!(
+            (a.flap - b.flap).abs() < 0.02 * b.flap.abs(),
+            "{a:?} vs {b:?}"
+        );
+    }
+
+    /// The seed spin-up with aerodynamics on (collective 0.1 rad) and a tip flap force, from
+    /// the undeformed blade, through the end of the start-up (12 s): finite, and flapping up.
+    #[test]
+    fn flap_with_aero_through_the_start_up_runs() {
+        let mut cfg = BladeConfig::default();
+        cfg.elements = 6;
+        let aero = AeroConfig {
+            enabled: true,
+            ..AeroConfig::default()
+        };
+        let mut m = BladeModel::with_aero(cfg, aero).unwrap();
+        m.set_controls(PitchControls {
+            collective: 0.1,
+            ..PitchControls::default()
+        })
+        .unwrap();
+        let mut inputs = BladeInputs::default();
+        inputs.loads.tip_flap = 1.0;
+        m.initialize(0.0, &inputs).unwrap();
+        let halvings = run_finite(&mut m, &inputs, 12.0);
+        let o = m.outputs();
+        println!("halvings {halvings}, tip {:?}", o.tip);
+        assert!(o.tip.flap > 0.0);
+    }
+
+    /// The end of the start-up schedule is located: communication points an ulp either side of
+    /// it (t += h against t = k h) give the same tip lag afterwards (to 1e-6 of its size), and
+    /// a step across it is split there.
+    #[test]
+    fn end_of_start_up_is_located_inside_the_step() {
+        let run = |accumulate: bool| {
+            let mut cfg = BladeConfig::default();
+            cfg.elements = 4;
+            cfg.solver.newton_tolerance = 1e-10;
+            let mut m = BladeModel::new(cfg).unwrap();
+            let inputs = BladeInputs::default();
+            m.initialize_steady(9.9, &inputs).unwrap();
+            let mut t = 9.9;
+            let mut lags = Vec::new();
+            for k in 0..200 {
+                let next = if accumulate {
+                    t + 1e-3
+                } else {
+                    9.9 + (k + 1) as f64 * 1e-3
+                };
+                // Nudge the communication point near the schedule's end by a few ulps.
+                let next = if (next - 10.0).abs() < 1e-9 {
+                    if accumulate {
+                        10.0 + 4e-15
+                    } else {
+                        10.0 - 4e-15
+                    }
+                } else {
+                    next
+                };
+                m.step(t, next - t, &inputs).unwrap();
+                t = m.state().time;
+                lags.push(m.outputs().tip.lag);
+            }
+            lags
+        };
+        let (a, b) = (run(true), run(false));
+        let scale = b.iter().fold(0.0f64, |x, y| x.max(y.abs()));
+        let err = a
+            .iter()
+            .zip(&b)
+            .fold(0.0f64, |x, (p, q)| x.max((p - q).abs()));
+        println!("max |tip lag| {scale:.3e}, difference {err:.3e}");
+        assert!(err <= 1e-6 * scale, "{err} vs {scale}");
+    }
+
+    /// Step lengths that differ by rounding (t = k h) reuse the iteration matrix.
+    #[test]
+    fn rounding_of_step_lengths_does_not_rebuild_the_matrix() {
+        let mut m = BladeModel::new(BladeConfig::default()).unwrap();
+        let inputs = held(206.0);
+        m.initialize_steady(0.0, &inputs).unwrap();
+        let mut rebuilds = 0;
+        for k in 0..1000 {
+            let (t0, t1) = (k as f64 * 1e-3, (k + 1) as f64 * 1e-3);
+            rebuilds += m.step(t0, t1 - t0, &inputs).unwrap().tangent_refreshes;
+        }
+        println!("{rebuilds} rebuilds");
+        assert!(rebuilds <= 3, "{rebuilds}");
     }
 
     /// Speed benchmark (release: `cargo test --release -- --ignored --nocapture bench`): the
