@@ -1,23 +1,33 @@
 #!/usr/bin/env python3
 """The seed paper's case through dist/RotorBlade.fmu (fmpy): start-up from rest at 20.6 rad/s^2 for 10 s,
-then constant speed 206 rad/s, the seed's blade of Appendix C (the FMU's defaults).
+then constant speed 206 rad/s, the seed's blade of Appendix C (the FMU's defaults), in hover with its
+quasi-steady aerodynamics (the seed's "basic aerodynamic excitations" of Hodges & Ormiston, NASA TN D-8192).
+
+Aerodynamics (default; --no-aero for the structural-only case): aero.enabled = true, a collective pitch of
+0.1 rad (--collective; the seed does not print its collective, nor its air density, lift slope or blade
+count), rotor.blade_count = 4, and the FMU's other defaults: sea-level air 1.225 kg/m^3, lift slope 2 pi,
+cd0 = 0.01, no pretwist, no tip loss, uniform inflow with a 0.02 s time constant. Every figure says which
+case it shows.
 
 The FMU is stepped with fmpy's FMU2Slave at a fixed communication step (default 1 ms, the seed's dt); the
 tip and root outputs are kept at every --output-interval (default 1 ms: the 47-49 Hz lag ring needs it),
 the 11 output stations at every --station-interval (default 10 ms).
 
 Writes, under results/ (or --output-dir):
-  seed_case.csv                  time, rotor speed and azimuth, tip, root and hub outputs, energies
+  seed_case.csv                  time, rotor speed and azimuth, tip, root and hub outputs, energies, and the
+                                 rotor's thrust, torque, power, C_T, C_Q and inflow ratio
   seed_case_stations.csv         tidy: time, station, x_over_R, the non-dimensional and dimensional moments
-                                 and shears, tension, torque and deflections at each station
+                                 and shears, tension, torque, deflections and aerodynamic loads at each station
   seed_fig3_lag_loads.png        seed Fig. 3: lag bending moment and shear along the span at 1 s intervals from
                                  50 % of the final speed (t = 5, 6, ..., 15 s), non-dimensional as in the seed
   seed_fig4_flap_loads.png       seed Fig. 4: the same for flap
-  seed_fig5_tip_trajectory.png   seed Fig. 5: tip lag, flap, twist and axial deflection and the rotor speed
-                                 against time over the whole run
+  seed_fig5_tip_trajectory.png   seed Fig. 5: tip lag, flap, twist and axial deflection, the rotor speed and
+                                 (with aerodynamics) the thrust and C_T against time over the whole run
 
 Examples:
-  python examples/seed_case.py                      # 0-15 s, as in the seed
+  python examples/seed_case.py                      # 0-15 s, as in the seed, in hover at 0.1 rad collective
+  python examples/seed_case.py --no-aero            # the structural-only case (no aerodynamic loads)
+  python examples/seed_case.py --collective 0.15
   python examples/seed_case.py --stop-time 60       # far beyond the seed's instability at 7.6 s
   python examples/seed_case.py --set blade.elements=40 --set environment.gravity=9.81
 """
@@ -73,6 +83,12 @@ TIME_SERIES = [
     "energy.kinetic",
     "energy.strain",
     "energy.rotating_frame",
+    "aero.thrust",
+    "aero.torque",
+    "aero.power",
+    "aero.CT",
+    "aero.CQ",
+    "aero.inflow_ratio",
 ]
 STATION_QUANTITIES = [
     "lag_moment_nd",
@@ -88,7 +104,11 @@ STATION_QUANTITIES = [
     "lag",
     "flap",
     "twist",
+    "aero_lift",
+    "aero_drag",
+    "aero_moment",
 ]
+SEED_COLLECTIVE = 0.1  # rad: the seed prints none; a moderate hover collective (C_T / sigma ~ 0.04)
 
 
 def station_names(quantity: str) -> list[str]:
@@ -186,7 +206,8 @@ def run(fmu_path: Path, model: Model, start_values: dict, stop: float, h: float,
         for k in range(1, 7):
             if f"mode[{k}].frequency" in model.vars:
                 kind = fmu.getInteger([model.vr(f"mode[{k}].kind")])[0]
-                modes.append((fmu.getReal([model.vr(f"mode[{k}].frequency")])[0], kind))
+                zeta = fmu.getReal([model.vr(f"mode[{k}].damping_ratio")])[0]
+                modes.append((fmu.getReal([model.vr(f"mode[{k}].frequency")])[0], kind, zeta))
 
         def sample(k: int, t: float):
             if k % every == 0:
@@ -318,8 +339,8 @@ def loads_figure(path: Path, stations: dict, series: dict, direction: str, insta
         ax.ticklabel_format(axis="y", style="sci", scilimits=(-3, 3))
     zero = largest < 1e-9
     if zero:
-        ax_v.text(0.5, 0.5, f"{word} loads are zero: aerodynamics is not in the FMU yet and gravity is off,\n"
-                  f"so nothing loads the {word} direction (a later issue adds hover aerodynamics)",
+        ax_v.text(0.5, 0.5, f"{word} loads are zero: the aerodynamics is off (--no-aero) and so is gravity,\n"
+                  f"so nothing loads the {word} direction",
                   transform=ax_v.transAxes, ha="center", va="center", fontsize=10,
                   bbox=dict(boxstyle="round", fc="lightyellow", ec="0.6"))
         ax_m.text(0.5, 0.5, f"all {word} moments = 0 at every instant (see below)", transform=ax_m.transAxes,
@@ -348,18 +369,24 @@ def running_mean(t: np.ndarray, y: np.ndarray, n: int) -> tuple[np.ndarray, np.n
     return t[offset:offset + len(mean)], mean
 
 
-def trajectory_figure(path: Path, series: dict, caption: str, spinup_end: float, lag_frequency: float | None) -> None:
+def trajectory_figure(path: Path, series: dict, caption: str, spinup_end: float, lag_frequency: float | None,
+                      aero: bool) -> None:
     t = series["time"]
-    fig = plt.figure(figsize=(11, 13))
-    grid = fig.add_gridspec(6, 2, height_ratios=[1.4, 1.0, 0.55, 0.55, 1.0, 1.0], hspace=0.45, wspace=0.15)
+    if aero:  # the flap and twist carry the aerodynamic loads: full-height panels, and the thrust below
+        fig = plt.figure(figsize=(11, 16))
+        grid = fig.add_gridspec(7, 2, height_ratios=[1.4, 1.0, 1.0, 0.8, 0.8, 1.0, 0.8], hspace=0.45, wspace=0.15)
+    else:
+        fig = plt.figure(figsize=(11, 13))
+        grid = fig.add_gridspec(6, 2, height_ratios=[1.4, 1.0, 0.55, 0.55, 1.0, 1.0], hspace=0.45, wspace=0.15)
     lag_ax = fig.add_subplot(grid[0, :])
     zoom_start = fig.add_subplot(grid[1, 0])
     zoom_end = fig.add_subplot(grid[1, 1], sharey=zoom_start)
     flap_ax = fig.add_subplot(grid[2, :], sharex=lag_ax)
     twist_ax = fig.add_subplot(grid[3, :], sharex=lag_ax)
     axial_ax = fig.add_subplot(grid[4, :], sharex=lag_ax)
-    omega_ax = fig.add_subplot(grid[5, :], sharex=lag_ax)
-    full = [lag_ax, flap_ax, twist_ax, axial_ax, omega_ax]
+    thrust_ax = fig.add_subplot(grid[5, :], sharex=lag_ax) if aero else None
+    omega_ax = fig.add_subplot(grid[6 if aero else 5, :], sharex=lag_ax)
+    full = [lag_ax, flap_ax, twist_ax, axial_ax] + ([thrust_ax] if aero else []) + [omega_ax]
 
     # Lag: the ring at the lag natural frequency (a band at this scale), its mean over one lag period, two zooms.
     lag = series["tip.lag"] * 1e3
@@ -392,13 +419,15 @@ def trajectory_figure(path: Path, series: dict, caption: str, spinup_end: float,
         (axial_ax, "tip.axial", 1e3, "tip axial u  [mm]"),
         (omega_ax, "rotor.omega", 1.0, "rotor speed $\\Omega$\n[rad/s]"),
     ]
+    if aero:
+        panels.insert(3, (thrust_ax, "aero.thrust", 1.0, "rotor thrust T  [N]\n(all blades)"))
     for ax, name, factor, label in panels:
         y = series[name] * factor
         ax.plot(t, y, lw=0.8, color="tab:blue")
         ax.set_ylabel(label, fontsize=9)
         if np.max(np.abs(y)) == 0.0:
             ax.set_ylim(-1, 1)
-            ax.text(0.5, 0.5, "identically 0: nothing loads this direction without aerodynamics or gravity",
+            ax.text(0.5, 0.5, "identically 0: nothing loads this direction without aerodynamics (--no-aero) or gravity",
                     transform=ax.transAxes, ha="center", va="center", fontsize=9,
                     bbox=dict(boxstyle="round", fc="lightyellow", ec="0.6"))
         else:
@@ -412,7 +441,16 @@ def trajectory_figure(path: Path, series: dict, caption: str, spinup_end: float,
     omega_ax.set_xlim(t[0], t[-1])
     omega_ax.text(spinup_end, 0.05, " end of start-up", color="tab:red", fontsize=8, va="bottom",
                   transform=omega_ax.get_xaxis_transform())
-    fig.suptitle(f"Seed Fig. 5: tip trajectory from rest\n{caption}", fontsize=11, y=0.935)
+    if aero:
+        ct_ax = thrust_ax.twinx()
+        ct_ax.plot(t, series["aero.CT"], lw=0.8, color="tab:green")
+        ct_ax.set_ylabel("$C_T$  [-]", fontsize=9, color="tab:green")
+        ct_ax.tick_params(axis="y", labelcolor="tab:green", labelsize=8)
+        ct_ax.ticklabel_format(axis="y", style="sci", scilimits=(-3, 4))
+        thrust_ax.text(0.99, 0.08, "thrust (blue) grows as $\\Omega^2$: $C_T$ (green) is nearly constant",
+                       transform=thrust_ax.transAxes, fontsize=8, va="bottom", ha="right",
+                       bbox=dict(boxstyle="round", fc="white", ec="0.7", alpha=0.9))
+    fig.suptitle(f"Seed Fig. 5: tip trajectory from rest\n{caption}", fontsize=11, y=0.93 if aero else 0.935)
     fig.savefig(path, dpi=130, bbox_inches="tight")
     plt.close(fig)
     print(f"wrote {path}")
@@ -427,14 +465,27 @@ def main(argv=None) -> int:
     parser.add_argument("--step", type=float, default=1e-3, help="communication step, s (seed dt: 1 ms)")
     parser.add_argument("--output-interval", type=float, default=1e-3, help="tip/root samples, s")
     parser.add_argument("--station-interval", type=float, default=1e-2, help="station samples, s")
+    parser.add_argument("--no-aero", action="store_true",
+                        help="the structural-only case: aero.enabled = false (default: hover aerodynamics)")
+    parser.add_argument("--collective", type=float, default=None,
+                        help=f"collective pitch control.collective, rad (default {SEED_COLLECTIVE} with the "
+                             "aerodynamics, 0 without)")
     parser.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
-                        help="a start value (repeatable), e.g. blade.elements=40")
+                        help="a start value (repeatable, wins over the case's), e.g. blade.elements=40")
     args = parser.parse_args(argv)
 
     if not args.fmu.is_file():
         sys.exit(f"{args.fmu} is missing: build it with `make fmu`")
     model = Model(args.fmu)
-    start_values = parse_sets(args.set, model)
+    user_values = parse_sets(args.set, model)
+    if args.no_aero:
+        case_values = {"aero.enabled": False}
+        if args.collective is not None:
+            case_values["control.collective"] = args.collective
+    else:
+        collective = SEED_COLLECTIVE if args.collective is None else args.collective
+        case_values = {"aero.enabled": True, "control.collective": collective, "rotor.blade_count": 4}
+    start_values = {**case_values, **user_values}
     every = round(args.output_interval / args.step)
     every_station = round(args.station_interval / args.step)
     if every < 1 or abs(every * args.step - args.output_interval) > 1e-12 or every_station < 1 or \
@@ -442,7 +493,19 @@ def main(argv=None) -> int:
         sys.exit("--output-interval and --station-interval must be whole multiples of --step")
 
     def value(name):
-        return start_values.get(name, model.start(name))
+        if name in start_values:
+            return start_values[name]
+        if model.vars[name].type == "Boolean":
+            return model.vars[name].start in ("true", "1")
+        return model.start(name)
+
+    aero = bool(value("aero.enabled"))
+    if aero:
+        case = (f"hover aerodynamics: collective {value('control.collective'):g} rad, "
+                f"{int(value('rotor.blade_count'))} blades, rho {value('aero.air_density'):g} kg/m$^3$, "
+                f"a {value('aero.lift_slope'):.4g}/rad, cd0 {value('aero.drag_coefficient'):g}")
+    else:
+        case = "structural only: no aerodynamic loads (--no-aero)"
 
     accel, duration = value("rotor.spinup_acceleration"), value("rotor.spinup_duration")
     omega_final = accel * duration
@@ -451,6 +514,7 @@ def main(argv=None) -> int:
     print(f"RotorBlade seed case: start-up {accel:g} rad/s^2 for {duration:g} s, then {omega_final:g} rad/s; "
           f"R = {length:g} m, {elements} elements, solver.step = {value('solver.step') * 1e3:g} ms, "
           f"communication step {args.step * 1e3:g} ms, 0 to {args.stop_time:g} s")
+    print(f"case: {case.replace('$^3$', '^3')}")
     if start_values:
         print("start values: " + ", ".join(f"{k} = {v}" for k, v in start_values.items()))
 
@@ -463,7 +527,14 @@ def main(argv=None) -> int:
     kinds_ = {int(it.value): it.name for it in model.vars["mode[1].kind"].declaredType.items}
     if modes:
         print(f"modes at {value('modes.rotor_speed'):g} rad/s (rotating frame): "
-              + ", ".join(f"{f:.2f} Hz ({kinds_.get(k, k)})" for f, k in modes))
+              + ", ".join(f"{f:.2f} Hz ({kinds_.get(k, k)}, zeta {z:.4f})" for f, k, z in modes))
+    end = {n: float(series[n][-1]) for n in TIME_SERIES}
+    print(f"at t = {t_end:g} s (Omega = {end['rotor.omega']:g} rad/s): tip flap {end['tip.flap'] * 1e3:+.3f} mm, "
+          f"lag {end['tip.lag'] * 1e3:+.3f} mm, twist {end['tip.twist'] * 1e3:+.3f} mrad")
+    if aero:
+        print(f"  rotor ({int(value('rotor.blade_count'))} blades): thrust {end['aero.thrust']:.2f} N, "
+              f"torque {end['aero.torque']:.3f} N m, power {end['aero.power'] / 1e3:.3f} kW, "
+              f"C_T {end['aero.CT']:.5e}, C_Q {end['aero.CQ']:.5e}, inflow ratio {end['aero.inflow_ratio']:.5f}")
     if failure:
         print(f"WARNING: {failure}", file=sys.stderr)
 
@@ -473,9 +544,9 @@ def main(argv=None) -> int:
 
     half_speed = 0.5 * duration  # constant acceleration: 50 % of the final speed at half the start-up
     instants = [t for t in snapshot_times(t_end, duration, half_speed) if t <= t_end + 1e-9]
-    caption = (f"start-up {accel:g} rad/s$^2$ for {duration:g} s, then {omega_final:g} rad/s; hingeless, "
+    caption = (f"{case}\nstart-up {accel:g} rad/s$^2$ for {duration:g} s, then {omega_final:g} rad/s; hingeless, "
                f"{elements} elements, solver.step {value('solver.step') * 1e3:g} ms")
-    extra = "; ".join(f"{k} = {v}" for k, v in start_values.items())
+    extra = "; ".join(f"{k} = {v}" for k, v in user_values.items())
     if extra:
         caption += f"; {extra}"
     if instants:
@@ -491,9 +562,14 @@ def main(argv=None) -> int:
         when = "curves at 1 s intervals from 50 % of the final speed"
         if instants[-1] > 15.0 + 1e-9:
             when += " (dashed: beyond the seed's 15 s, every 10 s)"
-        lag_note = ("The instants differ in sign and size because the start-up's step in angular acceleration\n"
-                    "(and its end at t = 10 s) sets the undamped lag mode ringing: at any instant the ring is as\n"
-                    "large as the quasi-static Euler-load part (see the tip trajectory, seed Fig. 5).")
+        if aero:
+            lag_note = ("Lag loads: the in-plane aerodynamic drag (profile and induced), the start-up's Euler load\n"
+                        "and the Coriolis loads; the start-up's step in angular acceleration (and its end\n"
+                        "at t = 10 s) sets the lightly damped lag mode ringing on top (see seed Fig. 5).")
+        else:
+            lag_note = ("The instants differ in sign and size because the start-up's step in angular acceleration\n"
+                        "(and its end at t = 10 s) sets the undamped lag mode ringing: at any instant the ring is as\n"
+                        "large as the quasi-static Euler-load part (see the tip trajectory, seed Fig. 5).")
         loads_figure(out / "seed_fig3_lag_loads.png", stations, series, "lag", instants, f"{caption}\n{when}",
                      "Seed Fig. 3", note=lag_note)
         loads_figure(out / "seed_fig4_flap_loads.png", stations, series, "flap", instants, f"{caption}\n{when}",
@@ -501,8 +577,8 @@ def main(argv=None) -> int:
     else:
         print(f"the run ended before 50 % speed (t = {half_speed:g} s): no load figures")
     kinds = {int(it.value): it.name for it in model.vars["mode[1].kind"].declaredType.items}
-    lag_frequency = next((f for f, k in modes if kinds.get(k) == "lag"), None)
-    trajectory_figure(out / "seed_fig5_tip_trajectory.png", series, caption, duration, lag_frequency)
+    lag_frequency = next((f for f, k, _ in modes if kinds.get(k) == "lag"), None)
+    trajectory_figure(out / "seed_fig5_tip_trajectory.png", series, caption, duration, lag_frequency, aero)
     return 1 if failure else 0
 
 

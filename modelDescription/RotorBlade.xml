@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RotorBlade" guid="{636c6ff4-f168-427b-039d-4e7092bb6e42}" description="Rotating elastic helicopter blade: nonlinear flap-lag-torsion-extension (Hodges-Dowell), finite elements, generalized-alpha" generationTool="RotorBlade fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RotorBlade" guid="{bf9a9ef3-6522-8474-22e7-7454b5fc0a44}" description="Rotating elastic helicopter blade: nonlinear flap-lag-torsion-extension (Hodges-Dowell), finite elements, generalized-alpha" generationTool="RotorBlade fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RotorBlade" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -244,7 +244,7 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="aero.air_density" valueReference="48" description="Air density rho" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg/m3" min="0" max="100" start="1.225"/>
+      <Real unit="kg/m3" min="0" max="10" start="1.225"/>
     </ScalarVariable>
     <ScalarVariable name="aero.lift_slope" valueReference="49" description="Lift-curve slope a of the section (thin airfoil: 2 pi)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/rad" min="0" max="20" start="6.283185307179586"/>

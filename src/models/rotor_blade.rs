@@ -420,7 +420,7 @@ pub fn table() -> (Vec<Variable>, Refs) {
             pos,
             "Air density rho",
         )
-        .range(pos, Some(100.0)),
+        .range(pos, Some(10.0)),
     );
     r.lift_slope = b.add(
         real_param(
