@@ -648,40 +648,17 @@ mod model_tests {
         let n = st.ndof;
         let mut drive = st.drive(0.3, 50.0, 20.0, [0.1, 0.5, 2.0]);
         drive.downwash = 0.05 * 50.0 * 1.2;
-        let val = |i: usize, k: f64| 0.01 * ((i as f64 * 1.7 + k).sin());
-        let q: Vec<f64> = (0..n).map(|i| val(i, 0.0)).collect();
-        let qd: Vec<f64> = (0..n).map(|i| val(i, 1.0) * 10.0).collect();
-        let qdd: Vec<f64> = (0..n).map(|i| val(i, 2.0) * 100.0).collect();
+        let state = crate::blade::testing::sample_state(n);
+        let [q, qd, qdd] = &state;
         let mut f0 = vec![0.0; n];
-        st.forces(&drive, &q, &qd, &qdd, &mut f0);
-        let fmag = f0.iter().fold(0.0f64, |a, b| a.max(b.abs()));
+        st.forces(&drive, q, qd, qdd, &mut f0);
         // The aerodynamic part is there.
         let mut f_off = vec![0.0; n];
-        Structure::new(&cfg).forces(&drive, &q, &qd, &qdd, &mut f_off);
+        Structure::new(&cfg).forces(&drive, q, qd, qdd, &mut f_off);
         assert!(f0.iter().zip(&f_off).any(|(a, b)| (a - b).abs() > 1e-3));
-        for (which, coef) in [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]].into_iter().enumerate() {
-            let mut jac = vec![0.0; n * n];
-            st.jacobian(&drive, &q, &qd, &qdd, coef, |i, j, v| jac[i * n + j] += v);
-            for j in 0..n {
-                let h = 1e-6;
-                let mut args = [q.clone(), qd.clone(), qdd.clone()];
-                args[which][j] += h;
-                let mut fp = vec![0.0; n];
-                st.forces(&drive, &args[0], &args[1], &args[2], &mut fp);
-                args[which][j] -= 2.0 * h;
-                let mut fm = vec![0.0; n];
-                st.forces(&drive, &args[0], &args[1], &args[2], &mut fm);
-                for i in 0..n {
-                    let fd = (fp[i] - fm[i]) / (2.0 * h);
-                    let scale = 1e-6 * jac[i * n + j].abs() + 100.0 * f64::EPSILON * fmag / h;
-                    assert!(
-                        (fd - jac[i * n + j]).abs() < scale,
-                        "d{which} ({i},{j}): fd {fd} vs {}",
-                        jac[i * n + j]
-                    );
-                }
-            }
-        }
+        crate::blade::testing::assert_jacobians_match_finite_differences(
+            &st, &drive, &state, false,
+        );
     }
 
     /// The aerodynamic damping of the cantilever's first flap mode from the linearization

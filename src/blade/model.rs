@@ -1676,42 +1676,9 @@ mod tests {
         cfg.gravity = 9.81;
         cfg.structural_damping = 1e-3;
         let st = Structure::new(&cfg);
-        let n = st.ndof;
         let drive = st.drive(0.3, 50.0, 20.0, [0.1, 0.5, 2.0]);
-        let val = |i: usize, k: f64| 0.01 * ((i as f64 * 1.7 + k).sin());
-        let q: Vec<f64> = (0..n).map(|i| val(i, 0.0)).collect();
-        let qd: Vec<f64> = (0..n).map(|i| val(i, 1.0) * 10.0).collect();
-        let qdd: Vec<f64> = (0..n).map(|i| val(i, 2.0) * 100.0).collect();
-        let mut f0 = vec![0.0; n];
-        st.forces(&drive, &q, &qd, &qdd, &mut f0);
-        let fmag = f0.iter().fold(0.0f64, |a, b| a.max(b.abs()));
-        for (which, coef) in [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
-            .into_iter()
-            .enumerate()
-        {
-            let mut jac = vec![0.0; n * n];
-            st.jacobian(&drive, &q, &qd, &qdd, coef, |i, j, v| jac[i * n + j] += v);
-            for j in 0..n {
-                let h = 1e-6;
-                let mut args = [q.clone(), qd.clone(), qdd.clone()];
-                args[which][j] += h;
-                let mut fp = vec![0.0; n];
-                st.forces(&drive, &args[0], &args[1], &args[2], &mut fp);
-                args[which][j] -= 2.0 * h;
-                let mut fm = vec![0.0; n];
-                st.forces(&drive, &args[0], &args[1], &args[2], &mut fm);
-                for i in 0..n {
-                    let fd = (fp[i] - fm[i]) / (2.0 * h);
-                    // Truncation (relative 1e-6) plus the rounding of a central difference.
-                    let scale = 1e-6 * jac[i * n + j].abs() + 100.0 * f64::EPSILON * fmag / h;
-                    assert!(
-                        (fd - jac[i * n + j]).abs() < scale,
-                        "d{which} ({i},{j}): fd {fd} vs {}",
-                        jac[i * n + j]
-                    );
-                }
-            }
-        }
+        let state = crate::blade::testing::sample_state(st.ndof);
+        crate::blade::testing::assert_jacobians_match_finite_differences(&st, &drive, &state, true);
     }
 
     /// MODEL.md check 5: tip load P on the non-rotating cantilever, w_tip = P R^3 / (3 EI)
