@@ -19,6 +19,7 @@ from fmpy.fmi1 import FMICallException
 from conftest import FMI2_ERROR, ModelInfo, Slave, all_finite, numbers_in
 from test_rotor_blade_fmpy import (  # noqa: F401 (fixtures)
     N_STATIONS,
+    blade_constants,
     constant_speed,
     enum,
     rotor,
@@ -535,3 +536,44 @@ def test_higher_harmonic_load_at_rest_is_the_declared_distribution(rotor_model, 
           f"vs A R cos(phase) / 3 = {v_exp:.5f}")
     assert moment == pytest.approx(m_exp, rel=1e-2)
     assert shear == pytest.approx(v_exp, rel=1e-2)
+
+
+# --------------------------------------------------------------------------------------------------
+# Cyclic pitch
+
+CYCLIC_SETTLE = 1.0  # s: the flap transient (zeta about 0.2 with aerodynamics) has died by then
+CYCLIC_REVOLUTIONS = 10
+# Hover, flap frequency near 1/rev: cyclic pitch theta1c cos(psi) tilts the disk by beta1s = -theta1c,
+# flapping 90 degrees behind the pitch (Johnson, Helicopter Theory, hover flapping; exact for a hinged
+# blade at nu = 1). The seed blade's first flap mode is at 1.02/rev: (nu^2 - 1) 8 / gamma = 0.1 detunes
+# the amplitude by 0.5% and the phase by 5 degrees; its tip moves as R beta for a mode shape close to the
+# rigid one. Allowed: 3% in amplitude, 8 degrees in phase; linear in theta1c within 1%.
+CYCLIC_RTOL = 3e-2
+CYCLIC_PHASE_TOL = math.radians(8.0)
+
+
+def cyclic_response(rotor_model, rotor, cyclic_cos: float) -> complex:
+    s = rotor(f"cyclic_{cyclic_cos:g}")
+    s.initialize(hover(rotor_model, OMEGA, 0.1, **{"control.cyclic_cos": cyclic_cos, "solver.step": 5e-4}))
+    s.run([HH_SAMPLE] * round(CYCLIC_SETTLE / HH_SAMPLE), ["tip.flap"])
+    n = math.ceil((CYCLIC_REVOLUTIONS + 0.5) * 2 * math.pi / OMEGA / HH_SAMPLE)
+    _, y = s.run([HH_SAMPLE] * n, ["tip.flap", "rotor.azimuth"])
+    assert all_finite(y), s.describe()
+    c, _ = harmonics(y[:, 1], y[:, 0], CYCLIC_REVOLUTIONS, 2)
+    return c[1]
+
+
+def test_cyclic_pitch_tilts_the_disk_by_the_cyclic_angle(rotor_model, rotor):
+    """control.cyclic_cos through the FMU at constant 206 rad/s in hover (collective 0.1 rad): the tip's 1/rev
+    flapping is R theta1c, 90 degrees behind the pitch, and linear in theta1c."""
+    length = blade_constants(rotor_model)["length"]
+    small, large = 0.01, 0.02
+    a, b = cyclic_response(rotor_model, rotor, small), cyclic_response(rotor_model, rotor, large)
+    tilt = abs(a) / (length * small)
+    # c[1] = a_1 - i b_1 of y = a_1 cos psi + b_1 sin psi; a sine response to a cosine input is -90 degrees.
+    lag = -np.angle(a)
+    print(f"1/rev tip flap / (R theta1c) = {tilt:.4f}, phase behind the pitch {math.degrees(lag):.2f} deg, "
+          f"linearity {abs(b) / abs(a):.5f}")
+    assert tilt == pytest.approx(1.0, rel=CYCLIC_RTOL)
+    assert abs(lag - math.pi / 2) <= CYCLIC_PHASE_TOL
+    assert abs(b) / abs(a) == pytest.approx(large / small, rel=1e-2)
