@@ -151,6 +151,27 @@ struct SectionKinematics<T> {
     ed3: V3<T>,
 }
 
+impl<T: Real> SectionKinematics<T> {
+    /// Second time derivatives of the section vectors `e2`, `e3`, from the section's angular
+    /// rate `p` and its derivative `pd`, and the slope rates and accelerations.
+    #[inline(always)]
+    fn second_derivatives(&self, p: T, pd: T, vd1: T, wd1: T, vdd1: T, wdd1: T) -> (V3<T>, V3<T>) {
+        let (c, s) = (self.c, self.s);
+        let pp = p * p;
+        let edd2 = V3::new(
+            -(vdd1 * c + wdd1 * s) + p * (vd1 * s - wd1 * c) + pd * self.e3.x + p * self.ed3.x,
+            -(pd * s) - pp * c,
+            pd * c - pp * s,
+        );
+        let edd3 = V3::new(
+            vdd1 * s - wdd1 * c + p * (vd1 * c + wd1 * s) - pd * self.e2.x - p * self.ed2.x,
+            pp * s - pd * c,
+            -(pd * s) - pp * c,
+        );
+        (edd2, edd3)
+    }
+}
+
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
 fn section_kinematics<T: Real>(
@@ -256,18 +277,7 @@ pub fn element_forces<T: Real>(
         );
         let (c, s) = (k.c, k.s);
         let pd = phidd + drive.pitch[2];
-        let pp = p * p;
-        // Second derivatives of the section vectors.
-        let edd2 = V3::new(
-            -(vdd1 * c + wdd1 * s) + p * (vd1 * s - wd1 * c) + pd * k.e3.x + p * k.ed3.x,
-            -(pd * s) - pp * c,
-            pd * c - pp * s,
-        );
-        let edd3 = V3::new(
-            vdd1 * s - wdd1 * c + p * (vd1 * c + wd1 * s) - pd * k.e2.x - p * k.ed2.x,
-            pp * s - pd * c,
-            -(pd * s) - pp * c,
-        );
+        let (edd2, edd3) = k.second_derivatives(p, pd, vd1, wd1, vdd1, wdd1);
         let rcdd = V3::new(udd, vdd, wdd);
         let mut ac = relative_acceleration(f, k.rc, k.rcd, rcdd);
         ac.x = ac.x + a0[0];
@@ -490,17 +500,7 @@ pub fn point_state(
     );
     let (c, s) = (k.c, k.s);
     let pd = interp(qdd, PHI, &n) + drive.pitch[2];
-    let pp = p * p;
-    let edd2 = V3::new(
-        -(vdd1 * c + wdd1 * s) + p * (vd1 * s - wd1 * c) + pd * k.e3.x + p * k.ed3.x,
-        -(pd * s) - pp * c,
-        pd * c - pp * s,
-    );
-    let edd3 = V3::new(
-        vdd1 * s - wdd1 * c + p * (vd1 * c + wd1 * s) - pd * k.e2.x - p * k.ed2.x,
-        pp * s - pd * c,
-        -(pd * s) - pp * c,
-    );
+    let (edd2, edd3) = k.second_derivatives(p, pd, vd1, wd1, vdd1, wdd1);
     let rcdd = V3::new(interp(qdd, U, &n), interp(qdd, V, &n), interp(qdd, W, &n));
     let mut ac = relative_acceleration(f, k.rc, k.rcd, rcdd);
     ac.x += a0[0];
