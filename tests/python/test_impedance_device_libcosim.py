@@ -22,13 +22,13 @@ import math
 
 import numpy as np
 import pytest
-from libcosimpy.CosimEnums import CosimVariableType
 from libcosimpy.CosimExecution import CosimExecution
 from libcosimpy.CosimManipulator import CosimManipulator
 from libcosimpy.CosimObserver import CosimObserver
 from libcosimpy.CosimSlave import CosimLocalSlave
 
 from conftest import ModelInfo, all_finite
+from libcosim_helpers import libcosim_step_times, record, recorded
 
 RECORDED = [
     "swashplate.position",
@@ -44,10 +44,6 @@ DURATION_S = 2.0
 
 def _settable(model: ModelInfo, name: str) -> bool:
     return model.type(name) != "Enumeration"
-
-
-def _libcosim_step_times(step_ns: int, n_steps: int) -> list[float]:
-    return [(k * step_ns) / 1e9 for k in range(n_steps + 1)]
 
 
 def base_motion(t, amplitude: float, omega: float):
@@ -93,15 +89,14 @@ def run_in_libcosim(sc: Scenario, step_ns: int, n_steps: int) -> dict[str, np.nd
     # The default time-series buffer keeps only the last 10 000 samples.
     observer = CosimObserver.create_time_series(buffer_size=n_steps + 16)
     execution.add_observer(observer=observer)
-    for name in RECORDED:
-        assert observer.start_time_series(index, value_reference=model.vr(name), variable_type=CosimVariableType.REAL)
+    record(observer, index, model, RECORDED)
 
     if sc.drive_inputs:
         # The override manipulator sets the inputs before each step, at the step's start time.
         manipulator = CosimManipulator.create_override()
         execution.add_manipulator(manipulator=manipulator)
         vrs = [model.vr("base.displacement"), model.vr("base.velocity")]
-        for t in _libcosim_step_times(step_ns, n_steps)[:-1]:
+        for t in libcosim_step_times(step_ns, n_steps)[:-1]:
             assert manipulator.slave_real_values(index, vrs, [float(x) for x in sc.inputs_at(t)])
             assert execution.step(), f"libcosim step failed: {execution.status()}"
     else:
@@ -109,16 +104,7 @@ def run_in_libcosim(sc: Scenario, step_ns: int, n_steps: int) -> dict[str, np.nd
     status = execution.status()
     assert status.current_time == n_steps * step_ns, status
 
-    out: dict[str, np.ndarray] = {}
-    for name in RECORDED:
-        # from_step=1 and an exact count: libcosimpy trims the sample list by counting step-number-0 entries.
-        times, steps, values = observer.time_series_real_samples(
-            slave_index=index, value_reference=model.vr(name), from_step=1, sample_count=n_steps
-        )
-        assert list(steps) == list(range(1, n_steps + 1)), f"{name}: libcosim sampled steps {steps[:3]}..{steps[-3:]}"
-        out[name] = np.array(values, dtype=float)
-        out["time"] = np.array(times, dtype=np.int64) / 1e9
-    return out
+    return recorded(observer, index, model, RECORDED, n_steps)
 
 
 def replay_in_fmpy(slave_factory, sc: Scenario, step_ns: int, n_steps: int) -> dict[str, np.ndarray]:
@@ -126,7 +112,7 @@ def replay_in_fmpy(slave_factory, sc: Scenario, step_ns: int, n_steps: int) -> d
     s = slave_factory("replay")
     s.initialize(sc.start_values)
     rows = []
-    times = _libcosim_step_times(step_ns, n_steps)
+    times = libcosim_step_times(step_ns, n_steps)
     for k in range(n_steps):
         s.time = times[k]
         if sc.drive_inputs:

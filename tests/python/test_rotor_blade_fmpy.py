@@ -12,6 +12,7 @@ imports them from this module.
 
 from __future__ import annotations
 
+import functools
 import math
 import shutil
 import tempfile
@@ -54,42 +55,19 @@ def rotor_model(rotor_fmu: Path) -> Iterable[ModelInfo]:
 
 
 @pytest.fixture
-def rotor(rotor_model: ModelInfo) -> Iterable[Callable[..., Slave]]:
-    """rotor(instance_name) -> Slave of RotorBlade; every instance is freed after the test."""
-    made: list[Slave] = []
+def rotor(slave, rotor_model: ModelInfo) -> Callable[..., Slave]:
+    """rotor(instance_name) -> Slave of RotorBlade (conftest's `slave`: freed after the test)."""
 
     def _make(instance_name: str = "blade", **kwargs) -> Slave:
-        s = Slave(rotor_model, instance_name, **kwargs)
-        made.append(s)
-        return s
+        return slave(instance_name, model=rotor_model, **kwargs)
 
-    _make.made = made
-    yield _make
-    for s in reversed(made):
-        s.close()
+    return _make
 
 
 @pytest.fixture
-def rotor_simulate(rotor, rotor_model: ModelInfo) -> Callable[..., SimulationRun]:
-    """fmpy's simulate_fmu on a RotorBlade instance of our own (its log captured, freed with the test)."""
-
-    def _simulate(start_values: Mapping[str, Any] | None = None, *, stop_time: float, output_interval: float,
-                  output: Sequence[str] | None = None, **kwargs) -> SimulationRun:
-        s = rotor(f"simulate_fmu_{len(rotor.made)}")
-        result = simulate_fmu(
-            str(rotor_model.unzipdir),
-            model_description=rotor_model.md,
-            fmu_instance=s.fmu,
-            terminate=False,  # Slave.close terminates and frees it
-            start_values=dict(start_values or {}),
-            stop_time=stop_time,
-            output_interval=output_interval,
-            output=list(output) if output is not None else None,
-            **kwargs,
-        )
-        return SimulationRun(result, s.log)
-
-    return _simulate
+def rotor_simulate(simulate, rotor_model: ModelInfo) -> Callable[..., SimulationRun]:
+    """conftest's `simulate` (fmpy's simulate_fmu on an instance of our own) for RotorBlade."""
+    return functools.partial(simulate, rotor_model)
 
 
 # --------------------------------------------------------------------------------------------------

@@ -21,12 +21,12 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from libcosimpy.CosimEnums import CosimVariableType
 from libcosimpy.CosimExecution import CosimExecution
 from libcosimpy.CosimObserver import CosimObserver
 from libcosimpy.CosimSlave import CosimLocalSlave
 
 from conftest import ModelInfo, all_finite
+from libcosim_helpers import libcosim_step_times, record, recorded
 from test_rotor_blade_fmpy import rotor, rotor_fmu, rotor_model, rotor_simulate  # noqa: F401 (fixtures)
 
 RECORDED = [
@@ -39,10 +39,6 @@ RECORDED = [
 ]
 DURATION_S = 2.0
 SIMULATE_FMU_RTOL = 1e-3
-
-
-def _libcosim_step_times(step_ns: int, n_steps: int) -> list[float]:
-    return [(k * step_ns) / 1e9 for k in range(n_steps + 1)]
 
 
 def run_in_libcosim(model: ModelInfo, start_values: dict, step_ns: int, n_steps: int) -> dict[str, np.ndarray]:
@@ -64,29 +60,19 @@ def run_in_libcosim(model: ModelInfo, start_values: dict, step_ns: int, n_steps:
     # The default time-series buffer keeps only the last 10 000 samples.
     observer = CosimObserver.create_time_series(buffer_size=n_steps + 16)
     execution.add_observer(observer=observer)
-    for name in RECORDED:
-        assert observer.start_time_series(index, value_reference=model.vr(name), variable_type=CosimVariableType.REAL)
+    record(observer, index, model, RECORDED)
     assert execution.simulate_until(target_time=n_steps * step_ns), f"libcosim stopped: {execution.status()}"
     status = execution.status()
     assert status.current_time == n_steps * step_ns, status
 
-    out: dict[str, np.ndarray] = {}
-    for name in RECORDED:
-        # from_step=1 and an exact count: libcosimpy trims the sample list by counting step-number-0 entries.
-        times, steps, values = observer.time_series_real_samples(
-            slave_index=index, value_reference=model.vr(name), from_step=1, sample_count=n_steps
-        )
-        assert list(steps) == list(range(1, n_steps + 1)), f"{name}: libcosim sampled steps {steps[:3]}..{steps[-3:]}"
-        out[name] = np.array(values, dtype=float)
-        out["time"] = np.array(times, dtype=np.int64) / 1e9
-    return out
+    return recorded(observer, index, model, RECORDED, n_steps)
 
 
 def replay_in_fmpy(rotor_factory, start_values: dict, step_ns: int, n_steps: int) -> dict[str, np.ndarray]:
     """fmpy's FMU2Slave called exactly as libcosim calls the FMU."""
     s = rotor_factory("replay")
     s.initialize(start_values)
-    times = _libcosim_step_times(step_ns, n_steps)
+    times = libcosim_step_times(step_ns, n_steps)
     rows = []
     for k in range(n_steps):
         s.time = times[k]
