@@ -1,4 +1,5 @@
-//! Banded LU with partial pivoting (the LAPACK `gbtrf`/`gbtrs` scheme, row-major).
+//! Banded LU, on the diagonal or with partial pivoting (the LAPACK `gbtrf`/`gbtrs` scheme,
+//! row-major).
 //!
 //! Hand-written rather than a sparse-LU crate: the blade's iteration matrix has a small fixed
 //! bandwidth (one element couples 16 consecutive unknowns, so 15 sub- and super-diagonals),
@@ -6,6 +7,13 @@
 //! allocation after construction and no dependency. The matrix is not symmetric (Coriolis and
 //! nonlinear terms), hence LU with row pivoting; the fill of pivoting is kept in `kl` extra
 //! super-diagonals.
+
+/// Elimination on the diagonal falls back to partial pivoting when a pivot has cancelled to
+/// below this fraction of its diagonal entry (the matrix is then nearly singular on the
+/// diagonal, or far from the diagonally dominant one the blade's iteration matrix is).
+pub const DIAGONAL_PIVOT_GUARD: f64 = 1e-8;
+/// ... or when its largest entry has grown by more than this factor.
+pub const GROWTH_GUARD: f64 = 1e3;
 
 /// A square band matrix with `kl` sub-diagonals and `ku` super-diagonals, factorizable in place.
 #[derive(Clone, Debug)]
@@ -15,9 +23,20 @@ pub struct BandMatrix {
     ku: usize,
     width: usize,
     data: Vec<f64>,
+    /// The matrix before factorization, for the pivoting retry.
+    saved: Vec<f64>,
     /// Multipliers of L, column by column (`kl` per column), for a contiguous forward solve.
     lower: Vec<f64>,
     pivots: Vec<usize>,
+    /// The last column of each row of U that can be non-zero: `i + ku` without row exchanges,
+    /// up to `i + kl + ku` with them. The back substitution stops there (the iteration matrix
+    /// is diagonally dominant and rarely pivots, so this halves its work).
+    row_end: Vec<usize>,
+    /// U's columns above the diagonal, `kl + ku` slots each (see `gather_upper`).
+    upper: Vec<f64>,
+    /// How many entries above the diagonal column j of U holds.
+    column_len: Vec<usize>,
+    inverse_diagonal: Vec<f64>,
     factored: bool,
 }
 
@@ -36,8 +55,13 @@ impl BandMatrix {
             ku,
             width,
             data: vec![0.0; n * width],
+            saved: vec![0.0; n * width],
             lower: vec![0.0; n * kl],
             pivots: vec![0; n],
+            row_end: vec![0; n],
+            upper: vec![0.0; n * (kl + ku)],
+            column_len: vec![0; n],
+            inverse_diagonal: vec![0.0; n],
             factored: false,
         }
     }
@@ -91,21 +115,87 @@ impl BandMatrix {
         self.data[k] = 1.0;
     }
 
-    /// In-place LU factorization with partial pivoting.
+    /// In-place LU factorization: first on the diagonal, without row exchanges; if that
+    /// meets a pivot that cancelled to below [`DIAGONAL_PIVOT_GUARD`] of its diagonal entry, or
+    /// entries grown by more than [`GROWTH_GUARD`], again from the saved matrix with partial
+    /// pivoting.
+    ///
+    /// Why the diagonal first: the blade's iteration matrix `M / (beta h^2) + C gamma /
+    /// (beta h) + K` has a positive definite symmetric part (mass and stiffness) and a small
+    /// skew part (gyroscopic), for which elimination on the diagonal is stable (Golub & Van
+    /// Loan, section 4.4.4); partial pivoting on it exchanges rows for want of scaling (a
+    /// Hermite slope's column holds larger entries in the neighbouring displacement rows),
+    /// which doubles the width of U and so the back substitution's work.
     pub fn factor(&mut self) -> Result<(), SingularMatrix> {
+        self.saved.copy_from_slice(&self.data);
+        let before = self.data.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+        if self.eliminate(false).is_ok() {
+            let after = self.data.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+            if after <= GROWTH_GUARD * before {
+                self.gather_upper();
+                self.factored = true;
+                return Ok(());
+            }
+        }
+        self.data.copy_from_slice(&self.saved);
+        self.eliminate(true)?;
+        self.gather_upper();
+        self.factored = true;
+        Ok(())
+    }
+
+    /// Copies U's columns above the diagonal into `upper` (rows in increasing order, ending
+    /// at the diagonal) and the diagonal's inverses into `inverse_diagonal`, for the back
+    /// substitution.
+    fn gather_upper(&mut self) {
+        let (n, kl, ku, w) = (self.n, self.kl, self.ku, self.width);
+        let stride = kl + ku;
+        self.upper.iter_mut().for_each(|v| *v = 0.0);
+        self.column_len.iter_mut().for_each(|v| *v = 0);
+        for i in 0..n {
+            let row = &self.data[i * w..(i + 1) * w];
+            self.inverse_diagonal[i] = 1.0 / row[kl];
+            for j in i + 1..=self.row_end[i] {
+                // Entry (i, j) at row[j - i + kl]; in column j, i sits m = j - i above the diagonal.
+                let m = j - i;
+                self.upper[(j + 1) * stride - m] = row[j - i + kl];
+                self.column_len[j] = self.column_len[j].max(m);
+            }
+        }
+    }
+
+    /// Whether the last factorization exchanged rows.
+    pub fn pivoted(&self) -> bool {
+        self.pivots.iter().enumerate().any(|(k, &p)| p != k)
+    }
+
+    /// Gaussian elimination in place, with partial pivoting or on the diagonal (which refuses
+    /// a pivot below [`DIAGONAL_PIVOT_GUARD`] of its diagonal entry before elimination).
+    fn eliminate(&mut self, pivoting: bool) -> Result<(), SingularMatrix> {
         let (n, kl, ku, w) = (self.n, self.kl, self.ku, self.width);
         debug_assert!(n > 0);
         self.lower.iter_mut().for_each(|v| *v = 0.0);
+        for (i, end) in self.row_end.iter_mut().enumerate() {
+            *end = (i + ku).min(n - 1);
+        }
         for k in 0..n {
             let last_row = (k + kl).min(n - 1);
             let last_col = (k + kl + ku).min(n - 1);
             let mut p = k;
             let mut best = self.data[self.idx(k, k)].abs();
-            for i in k + 1..=last_row {
-                let v = self.data[self.idx(i, k)].abs();
-                if v > best {
-                    best = v;
-                    p = i;
+            if pivoting {
+                for i in k + 1..=last_row {
+                    let v = self.data[self.idx(i, k)].abs();
+                    if v > best {
+                        best = v;
+                        p = i;
+                    }
+                }
+            } else {
+                let original = self.saved[self.idx(k, k)].abs();
+                // (A NaN pivot is refused below.)
+                if best <= DIAGONAL_PIVOT_GUARD * original {
+                    return Err(SingularMatrix { column: k });
                 }
             }
             self.pivots[k] = p;
@@ -118,11 +208,13 @@ impl BandMatrix {
                     let b = self.idx(p, j);
                     self.data.swap(a, b);
                 }
+                self.row_end.swap(k, p);
             }
             let pivot = self.data[self.idx(k, k)];
             // Column j of row r sits at r * w + (j + kl - r).
             let kstart = k * w + kl + 1; // column k + 1 of row k
-            let len = last_col - k;
+            let row_k_end = self.row_end[k];
+            let len = row_k_end - k;
             for i in k + 1..=last_row {
                 let ik = self.idx(i, k);
                 let l = self.data[ik] / pivot;
@@ -135,10 +227,10 @@ impl BandMatrix {
                     for (a, b) in tail[..len].iter_mut().zip(krow) {
                         *a -= l * b;
                     }
+                    self.row_end[i] = self.row_end[i].max(row_k_end);
                 }
             }
         }
-        self.factored = true;
         Ok(())
     }
 
@@ -160,26 +252,17 @@ impl BandMatrix {
                 }
             }
         }
-        for i in (0..n).rev() {
-            let last_col = (i + kl + ku).min(n - 1);
-            let row = &self.data[i * self.width..(i + 1) * self.width];
-            // Column j at row[j - i + kl], j >= i.
-            // Four partial sums break the dependency chain of the dot product.
-            let a = &row[kl + 1..kl + 1 + (last_col - i)];
-            let x = &b[i + 1..=last_col];
-            let mut acc = [0.0; 4];
-            let mut ac = a.chunks_exact(4);
-            let mut xc = x.chunks_exact(4);
-            for (a4, x4) in (&mut ac).zip(&mut xc) {
-                for k in 0..4 {
-                    acc[k] += a4[k] * x4[k];
-                }
+        // U column by column (axpy form): each unknown waits on one multiply-add of the one
+        // before, where the row-by-row dot product waits on a whole reduction and a division.
+        let stride = kl + ku;
+        for j in (0..n).rev() {
+            let xj = b[j] * self.inverse_diagonal[j];
+            b[j] = xj;
+            let len = self.column_len[j];
+            let col = &self.upper[(j + 1) * stride - len..(j + 1) * stride];
+            for (bi, u) in b[j - len..j].iter_mut().zip(col) {
+                *bi -= u * xj;
             }
-            let mut tail = 0.0;
-            for (a1, x1) in ac.remainder().iter().zip(xc.remainder()) {
-                tail += a1 * x1;
-            }
-            b[i] = (b[i] - ((acc[0] + acc[1]) + (acc[2] + acc[3])) - tail) / row[kl];
         }
     }
 }
@@ -210,8 +293,50 @@ mod tests {
         a.factor().unwrap();
         a.solve(&mut x);
         let xd = d.lu().solve(&nalgebra::DVector::from_vec(b)).unwrap();
+        assert!(
+            a.pivoted(),
+            "this matrix cannot be eliminated on its diagonal"
+        );
         for i in 0..n {
             assert!((x[i] - xd[i]).abs() < 1e-9 * (1.0 + xd[i].abs()), "{i}");
+        }
+    }
+
+    #[test]
+    fn diagonally_dominant_matrix_is_eliminated_on_the_diagonal() {
+        // Positive definite symmetric part with a skew part and rows of different scales (the
+        // structure of the blade's iteration matrix): no row exchanges, and the same solution.
+        let (n, kl, ku) = (48, 4, 4);
+        let mut a = BandMatrix::new(n, kl, ku);
+        let mut d = nalgebra::DMatrix::<f64>::zeros(n, n);
+        let scale = |i: usize| if i % 2 == 0 { 1.0 } else { 30.0 };
+        for i in 0..n {
+            for j in i.saturating_sub(kl)..=(i + ku).min(n - 1) {
+                let sym = if i == j {
+                    10.0
+                } else {
+                    -1.0 / (1 + i.abs_diff(j)) as f64
+                };
+                let skew = if i < j {
+                    0.3
+                } else if i > j {
+                    -0.3
+                } else {
+                    0.0
+                };
+                let v = (sym + skew) * scale(i) * scale(j);
+                a.add(i, j, v);
+                d[(i, j)] = v;
+            }
+        }
+        let b: Vec<f64> = (0..n).map(|i| (0.3 * i as f64).cos()).collect();
+        let mut x = b.clone();
+        a.factor().unwrap();
+        a.solve(&mut x);
+        let xd = d.lu().solve(&nalgebra::DVector::from_vec(b)).unwrap();
+        assert!(!a.pivoted());
+        for i in 0..n {
+            assert!((x[i] - xd[i]).abs() < 1e-12 * (1.0 + xd[i].abs()), "{i}");
         }
     }
 }
