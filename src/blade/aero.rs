@@ -67,10 +67,9 @@
 //! inflow sees, nor of the `aero.*` outputs.
 
 use super::BladeError;
-use super::element::{Drive, PHI, U, V, W, interp};
+use super::element::{Drive, Frame, PHI, U, V, W, interp};
 use super::hermite::Element;
-use super::kinematics::FrameMotion;
-use super::scalar::{Real, V3};
+use super::scalar::{Over, Real, V3};
 use serde::{Deserialize, Serialize};
 
 /// Aerodynamic parameters (FMU names in the field docs).
@@ -324,7 +323,7 @@ impl AeroParams {
 
     /// The inflow ratio `lambda` that the drive's downwash stands for.
     pub fn inflow_ratio(&self, drive: &Drive) -> f64 {
-        let wr = drive.frame.omega[2] * self.radius;
+        let wr = drive.rotor[0] * self.radius;
         if wr.abs() > 1e-12 {
             drive.downwash / wr
         } else {
@@ -338,18 +337,17 @@ impl AeroParams {
 /// elastic-axis position `rc` and velocity `rcd` relative to the blade frame, and the
 /// tip-loss factor `tip`.
 #[inline(always)]
-pub fn section_loads<T: Real>(
+pub fn section_loads<T: Over<F>, F: Real>(
     p: &AeroParams,
-    frame: &FrameMotion,
-    downwash: f64,
+    frame: &Frame<F>,
     tip: f64,
     theta_hat: T,
     rc: V3<T>,
     rcd: V3<T>,
 ) -> [T; 3] {
-    let wr = rc.crossed_by(&frame.omega);
-    let ut = wr.y + rcd.y + frame.velocity[1];
-    let up = wr.z + rcd.z + (frame.velocity[2] + downwash);
+    let wr = rc.crossed_by_v(&frame.omega);
+    let ut = wr.y + rcd.y + (frame.velocity.y + frame.downwash.y);
+    let up = wr.z + rcd.z + (frame.velocity.z + frame.downwash.z);
     let g = theta_hat * ut - up;
     let ka = p.half_rho_c * p.lift_slope * tip;
     let lift = ut * g * ka;
@@ -367,28 +365,42 @@ pub fn section_loads<T: Real>(
 /// Subtracts the generalized aerodynamic forces of one element from `out` (which holds the
 /// internal plus inertial forces `f`, so that the residual `f_ext - f` gains them).
 #[inline(always)]
-pub fn subtract_element_aero<T: Real>(
+/// `lambda` is the inflow ratio; with hinges in the frame their generalized forces are
+/// subtracted from `hinge_out` (the loads' moments about each hinge axis, the pitching moment
+/// taken about the blade's x axis).
+#[allow(clippy::too_many_arguments)]
+pub fn subtract_element_aero<T: Over<F>, F: Real>(
     el: &Element,
     p: &AeroParams,
-    drive: &Drive,
+    frame: &Frame<F>,
+    lambda: f64,
     pretwist: f64,
     q: &[T; 16],
     qd: &[T; 16],
     out: &mut [T; 16],
+    hinge_out: &mut [T; 2],
 ) {
-    let lambda = p.inflow_ratio(drive);
     for g in &el.gauss {
         let n = &g.n;
         let rc = V3::new(interp(q, U, n) + g.x, interp(q, V, n), interp(q, W, n));
         let rcd = V3::new(interp(qd, U, n), interp(qd, V, n), interp(qd, W, n));
-        let theta_hat = interp(q, PHI, n) + (drive.pitch[0] + pretwist * g.x);
+        let theta_hat = interp(q, PHI, n) + (frame.pitch[0] + pretwist * g.x);
         let tip = p.tip_factor(g.x, lambda);
-        let [fy, fz, m] = section_loads(p, &drive.frame, drive.downwash, tip, theta_hat, rc, rcd);
+        let [fy, fz, m] = section_loads(p, frame, tip, theta_hat, rc, rcd);
         for k in 0..4 {
             let wn = g.weight * n[k];
             out[2 * V + (k / 2) * 8 + k % 2] -= fy * wn;
             out[2 * W + (k / 2) * 8 + k % 2] -= fz * wn;
             out[2 * PHI + (k / 2) * 8 + k % 2] -= m * wn;
+        }
+        if let Some(hinges) = &frame.hinges {
+            let zero = T::cst(0.0);
+            let force = V3::new(zero, fy, fz);
+            let moment = V3::new(m, zero, zero);
+            for (h, o) in hinges.iter().zip(hinge_out.iter_mut()) {
+                let arm = rc.minus_v(&h.point);
+                *o -= (arm.cross(force).plus(moment)).dot_v(&h.axis) * g.weight;
+            }
         }
     }
 }
@@ -404,7 +416,7 @@ pub fn element_thrust_terms(
     qd: &[f64; 16],
 ) -> (f64, f64) {
     let lambda = p.inflow_ratio(drive);
-    let wr_tip = drive.frame.omega[2] * p.radius;
+    let wr_tip = drive.rotor[0] * p.radius;
     let (mut t0, mut t1) = (0.0, 0.0);
     for g in &el.gauss {
         let n = &g.n;

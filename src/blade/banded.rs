@@ -267,6 +267,149 @@ impl BandMatrix {
     }
 }
 
+/// A band matrix bordered by a few dense rows and columns at the end: the blade's elements
+/// (banded) and the articulated hub's hinge angles, which every element couples to.
+///
+/// `[A B; C D] [x; y] = [f; g]` is solved through the Schur complement: `Z = A^-1 B` at
+/// factorization (one band solve per border column), `S = D - C Z` (dense, a few by a few),
+/// then `y = S^-1 (g - C A^-1 f)` and `x = A^-1 f - Z y`: one band solve per solve, as without
+/// the border. With no border it is the band matrix alone.
+#[derive(Clone, Debug)]
+pub struct BorderedBand {
+    band: BandMatrix,
+    /// Band rows and border size.
+    nb: usize,
+    m: usize,
+    /// `B` by columns, `C` by rows, `D` by rows.
+    b: Vec<f64>,
+    c: Vec<f64>,
+    d: Vec<f64>,
+    /// `A^-1 B` by columns, and the LU of the Schur complement.
+    z: Vec<f64>,
+    schur: Option<nalgebra::LU<f64, nalgebra::Dyn, nalgebra::Dyn>>,
+}
+
+impl BorderedBand {
+    /// `n` unknowns, of which the last `border` are dense; the first `n - border` form a band
+    /// with `kl` and `ku` off-diagonals.
+    pub fn new(n: usize, border: usize, kl: usize, ku: usize) -> Self {
+        let nb = n - border;
+        Self {
+            band: BandMatrix::new(nb, kl, ku),
+            nb,
+            m: border,
+            b: vec![0.0; nb * border],
+            c: vec![0.0; nb * border],
+            d: vec![0.0; border * border],
+            z: vec![0.0; nb * border],
+            schur: None,
+        }
+    }
+
+    pub fn clear(&mut self) {
+        self.band.clear();
+        self.b.iter_mut().for_each(|v| *v = 0.0);
+        self.c.iter_mut().for_each(|v| *v = 0.0);
+        self.d.iter_mut().for_each(|v| *v = 0.0);
+        self.schur = None;
+    }
+
+    /// Adds `v` to entry (i, j) (in the band, or in a border row or column).
+    #[inline]
+    pub fn add(&mut self, i: usize, j: usize, v: f64) {
+        let nb = self.nb;
+        match (i < nb, j < nb) {
+            (true, true) => self.band.add(i, j, v),
+            (true, false) => self.b[(j - nb) * nb + i] += v,
+            (false, true) => self.c[(i - nb) * nb + j] += v,
+            (false, false) => self.d[(i - nb) * self.m + (j - nb)] += v,
+        }
+    }
+
+    /// Entry (i, i) before factorization.
+    pub fn diagonal(&self, i: usize) -> f64 {
+        if i < self.nb {
+            self.band.get(i, i)
+        } else {
+            self.d[(i - self.nb) * (self.m + 1)]
+        }
+    }
+
+    /// Makes row and column `i` those of the identity (a fixed degree of freedom).
+    pub fn fix(&mut self, i: usize) {
+        let (nb, m) = (self.nb, self.m);
+        if i < nb {
+            self.band.fix(i);
+            for k in 0..m {
+                self.b[k * nb + i] = 0.0;
+                self.c[k * nb + i] = 0.0;
+            }
+        } else {
+            let k = i - nb;
+            self.b[k * nb..(k + 1) * nb]
+                .iter_mut()
+                .for_each(|v| *v = 0.0);
+            self.c[k * nb..(k + 1) * nb]
+                .iter_mut()
+                .for_each(|v| *v = 0.0);
+            for j in 0..m {
+                self.d[k * m + j] = 0.0;
+                self.d[j * m + k] = 0.0;
+            }
+            self.d[k * m + k] = 1.0;
+        }
+    }
+
+    pub fn factor(&mut self) -> Result<(), SingularMatrix> {
+        self.band.factor()?;
+        let (nb, m) = (self.nb, self.m);
+        if m == 0 {
+            return Ok(());
+        }
+        self.z.copy_from_slice(&self.b);
+        for k in 0..m {
+            self.band.solve(&mut self.z[k * nb..(k + 1) * nb]);
+        }
+        let s = nalgebra::DMatrix::from_fn(m, m, |i, j| {
+            let cz: f64 = (0..nb)
+                .map(|r| self.c[i * nb + r] * self.z[j * nb + r])
+                .sum();
+            self.d[i * m + j] - cz
+        });
+        let lu = s.lu();
+        if !lu.is_invertible() {
+            return Err(SingularMatrix { column: nb });
+        }
+        self.schur = Some(lu);
+        Ok(())
+    }
+
+    /// Solves in place with the factorization.
+    pub fn solve(&self, rhs: &mut [f64]) {
+        let (nb, m) = (self.nb, self.m);
+        let (x, y) = rhs.split_at_mut(nb);
+        self.band.solve(x);
+        if m == 0 {
+            return;
+        }
+        let g = nalgebra::DVector::from_fn(m, |i, _| {
+            y[i] - (0..nb).map(|r| self.c[i * nb + r] * x[r]).sum::<f64>()
+        });
+        let sol = self
+            .schur
+            .as_ref()
+            .and_then(|lu| lu.solve(&g))
+            .expect("factored");
+        for k in 0..m {
+            y[k] = sol[k];
+            let zk = &self.z[k * nb..(k + 1) * nb];
+            for (xi, zi) in x.iter_mut().zip(zk) {
+                *xi -= zi * sol[k];
+            }
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -337,6 +480,48 @@ mod tests {
         assert!(!a.pivoted());
         for i in 0..n {
             assert!((x[i] - xd[i]).abs() < 1e-12 * (1.0 + xd[i].abs()), "{i}");
+        }
+    }
+
+    #[test]
+    fn bordered_band_matches_dense_solution() {
+        // A band of 30 with 2 dense border rows and columns, one border unknown fixed.
+        let (n, m, kl) = (32, 2, 3);
+        let mut a = BorderedBand::new(n, m, kl, kl);
+        let mut d = nalgebra::DMatrix::<f64>::zeros(n, n);
+        for i in 0..n {
+            for j in 0..n {
+                let in_band = i < n - m && j < n - m && i.abs_diff(j) <= kl;
+                let border = i >= n - m || j >= n - m;
+                if in_band || border {
+                    let v = if i == j {
+                        8.0
+                    } else {
+                        ((i * 5 + j * 3) % 7) as f64 * 0.2 - 0.6
+                    };
+                    a.add(i, j, v);
+                    d[(i, j)] = v;
+                }
+            }
+        }
+        a.fix(n - 1);
+        for k in 0..n {
+            d[(n - 1, k)] = 0.0;
+            d[(k, n - 1)] = 0.0;
+        }
+        d[(n - 1, n - 1)] = 1.0;
+        let b: Vec<f64> = (0..n).map(|i| (0.7 * i as f64).sin()).collect();
+        let mut x = b.clone();
+        a.factor().unwrap();
+        a.solve(&mut x);
+        let xd = d.lu().solve(&nalgebra::DVector::from_vec(b)).unwrap();
+        for i in 0..n {
+            assert!(
+                (x[i] - xd[i]).abs() < 1e-12 * (1.0 + xd[i].abs()),
+                "{i}: {} {}",
+                x[i],
+                xd[i]
+            );
         }
     }
 }

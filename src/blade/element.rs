@@ -27,8 +27,9 @@
 //! assumed field, with all centrifugal, Coriolis and Euler terms, and energy-consistent.
 
 use super::hermite::Element;
+use super::hub::HingeAxis;
 use super::kinematics::FrameMotion;
-use super::scalar::{Real, V3};
+use super::scalar::{Over, Real, V3};
 use super::section::SectionProperties;
 
 /// Section constants in the form the element uses.
@@ -75,14 +76,73 @@ impl SectionConstants {
 }
 
 /// Everything prescribed at one instant: frame motion and the root pitch (rigid pitch link).
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Drive {
+    /// The blade frame's motion (for the articulated hub: at the state's hinge angles; the
+    /// Newton iterations recompute it from `rotor` and the iterate's).
     pub frame: FrameMotion,
+    /// Rotor speed and angular acceleration about the shaft, rad/s and rad/s^2.
+    pub rotor: [f64; 2],
     /// Root pitch theta_root, its rate and acceleration (rad, rad/s, rad/s^2): the rigid
     /// pitch link's input plus the swashplate controls.
     pub pitch: [f64; 3],
     /// Uniform induced downwash `lambda Omega R` through the disk, m/s (aerodynamics).
     pub downwash: f64,
+    /// The hub's Z axis (the shaft, up) in blade-frame components: the downwash's direction.
+    pub up: [f64; 3],
+}
+
+impl Default for Drive {
+    fn default() -> Self {
+        Self {
+            frame: FrameMotion::default(),
+            rotor: [0.0; 2],
+            pitch: [0.0; 3],
+            downwash: 0.0,
+            up: [0.0, 0.0, 1.0],
+        }
+    }
+}
+
+/// The blade frame's motion as the element routines see it (blade-frame components), with
+/// the root pitch; `F` is `f64` when the motion is given, or the unknowns' scalar when it
+/// moves with them (the articulated hub's hinges).
+#[derive(Clone, Copy, Debug)]
+pub struct Frame<F> {
+    pub omega: V3<F>,
+    pub alpha: V3<F>,
+    /// Velocity of the origin.
+    pub velocity: V3<F>,
+    /// Acceleration of the origin minus gravity: the uniform part of `a`.
+    pub acceleration: V3<F>,
+    /// Root pitch, its rate and acceleration.
+    pub pitch: [F; 3],
+    /// The downwash velocity `lambda Omega R` along the hub's Z axis.
+    pub downwash: V3<F>,
+    /// The flap and lag hinges (articulated hub): their generalized forces are wanted.
+    pub hinges: Option<[HingeAxis<F>; 2]>,
+}
+
+impl<F: Real> Frame<F> {
+    /// The frame of a drive whose motion is given (constants for any scalar).
+    pub fn of(drive: &Drive) -> Self {
+        let f = &drive.frame;
+        let a0 = drive.origin_acceleration();
+        let up = drive.up;
+        Self {
+            omega: V3::from_array(f.omega),
+            alpha: V3::from_array(f.alpha),
+            velocity: V3::from_array(f.velocity),
+            acceleration: V3::from_array(a0),
+            pitch: drive.pitch.map(F::cst),
+            downwash: V3::from_array([
+                up[0] * drive.downwash,
+                up[1] * drive.downwash,
+                up[2] * drive.downwash,
+            ]),
+            hinges: None,
+        }
+    }
 }
 
 impl Drive {
@@ -131,11 +191,16 @@ fn scatter<T: Real>(
 
 /// `alpha x r + omega x (omega x r) + 2 omega x r' + r''`.
 #[inline(always)]
-fn relative_acceleration<T: Real>(f: &FrameMotion, r: V3<T>, rd: V3<T>, rdd: V3<T>) -> V3<T> {
-    let wr = r.crossed_by(&f.omega);
-    r.crossed_by(&f.alpha)
-        .plus(wr.crossed_by(&f.omega))
-        .plus(rd.crossed_by(&f.omega).scale(2.0))
+fn relative_acceleration<T: Over<F>, F: Real>(
+    f: &Frame<F>,
+    r: V3<T>,
+    rd: V3<T>,
+    rdd: V3<T>,
+) -> V3<T> {
+    let wr = r.crossed_by_v(&f.omega);
+    r.crossed_by_v(&f.alpha)
+        .plus(wr.crossed_by_v(&f.omega))
+        .plus(rd.crossed_by_v(&f.omega).scale(2.0))
         .plus(rdd)
 }
 
@@ -174,10 +239,10 @@ impl<T: Real> SectionKinematics<T> {
 
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-fn section_kinematics<T: Real>(
+fn section_kinematics<T: Over<F>, F: Real>(
     x: f64,
-    theta: f64,
-    theta_rate: f64,
+    theta: F,
+    theta_rate: F,
     u: T,
     v: T,
     w: T,
@@ -215,21 +280,24 @@ fn section_kinematics<T: Real>(
 }
 
 /// Internal plus inertial generalized forces of one element (external loads excluded):
-/// `out = int [delta U' + rho a . delta r] dx` per element degree of freedom.
-pub fn element_forces<T: Real>(
+/// `out = int [delta U' + rho a . delta r] dx` per element degree of freedom, and with hinges
+/// in the frame their generalized forces `hinge_out` (the inertial virtual work of a rigid
+/// rotation about each hinge: the strain energy does not change under it).
+#[allow(clippy::too_many_arguments)]
+pub fn element_forces<T: Over<F>, F: Real>(
     el: &Element,
     sc: &SectionConstants,
-    drive: &Drive,
+    f: &Frame<F>,
     q: &[T; 16],
     qd: &[T; 16],
     qdd: &[T; 16],
     out: &mut [T; 16],
+    hinge_out: &mut [T; 2],
 ) {
     for o in out.iter_mut() {
         *o = T::cst(0.0);
     }
-    let f = &drive.frame;
-    let a0 = drive.origin_acceleration();
+    let a0 = &f.acceleration;
     let damped = sc.damping > 0.0;
     for g in &el.gauss {
         let (n, n1, n2) = (&g.n, &g.n1, &g.n2);
@@ -257,32 +325,18 @@ pub fn element_forces<T: Real>(
         let wdd1 = interp(qdd, W, n1);
         let phidd = interp(qdd, PHI, n);
 
-        let theta = drive.pitch[0] + sc.pretwist * g.x;
+        let theta = f.pitch[0] + sc.pretwist * g.x;
         let (k, p) = section_kinematics(
-            g.x,
-            theta,
-            drive.pitch[1],
-            u,
-            v,
-            w,
-            v1,
-            w1,
-            phi,
-            ud,
-            vd,
-            wd,
-            vd1,
-            wd1,
-            phid,
+            g.x, theta, f.pitch[1], u, v, w, v1, w1, phi, ud, vd, wd, vd1, wd1, phid,
         );
         let (c, s) = (k.c, k.s);
-        let pd = phidd + drive.pitch[2];
+        let pd = phidd + f.pitch[2];
         let (edd2, edd3) = k.second_derivatives(p, pd, vd1, wd1, vdd1, wdd1);
         let rcdd = V3::new(udd, vdd, wdd);
         let mut ac = relative_acceleration(f, k.rc, k.rcd, rcdd);
-        ac.x = ac.x + a0[0];
-        ac.y = ac.y + a0[1];
-        ac.z = ac.z + a0[2];
+        ac.x = ac.x + a0.x;
+        ac.y = ac.y + a0.y;
+        ac.z = ac.z + a0.z;
         let a2 = relative_acceleration(f, k.e2, k.ed2, edd2);
         let a3 = relative_acceleration(f, k.e3, k.ed3, edd3);
 
@@ -334,6 +388,17 @@ pub fn element_forces<T: Real>(
             tq * tw + phi1_e * sc.gj,
             Some(phi2_e * sc.ec1),
         );
+        if let Some(hinges) = &f.hinges {
+            // Virtual work of the rotation d(angle) about a hinge: each point moves by
+            // axis x (r - point); per unit length F . (axis x (rc - point)) + the section's
+            // moment about rc, e2 x A + e3 x B (A, B its first moments of acceleration).
+            let force = V3::new(fu, fv, fw);
+            let moment = k.e2.cross(big_a).plus(k.e3.cross(big_b));
+            for (h, o) in hinges.iter().zip(hinge_out.iter_mut()) {
+                let arm = k.rc.minus_v(&h.point);
+                *o += (arm.cross(force).plus(moment)).dot_v(&h.axis) * g.weight;
+            }
+        }
     }
 }
 
@@ -469,7 +534,8 @@ pub fn point_state(
 ) -> PointState {
     let (n, n1, n2) = super::hermite::shape(s_local, el.length);
     let x = el.x_start + s_local * el.length;
-    let f = &drive.frame;
+    let f = Frame::<f64>::of(drive);
+    let f = &f;
     let a0 = drive.origin_acceleration();
     let (u, v, w, phi) = (
         interp(q, U, &n),

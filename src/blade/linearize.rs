@@ -36,6 +36,20 @@ pub struct Linearization {
     pub equilibrium: Vec<f64>,
     /// The trim inflow ratio (0 without aerodynamics).
     pub inflow_ratio: f64,
+    /// Unknowns of the elements' nodes; the hinge angles (flap, lag) follow.
+    pub element_dofs: usize,
+}
+
+impl Linearization {
+    /// The field (0 extension, 1 lag, 2 flap, 3 twist) an unknown belongs to; the hinge
+    /// angles count with the motion they carry.
+    fn field_of(&self, dof: usize) -> usize {
+        if dof >= self.element_dofs {
+            [2, 1][dof - self.element_dofs]
+        } else {
+            (dof % DOF_PER_NODE) / 2
+        }
+    }
 }
 
 /// Which motion dominates a mode.
@@ -129,6 +143,7 @@ impl BladeModel {
             free_dofs: free,
             equilibrium: q,
             inflow_ratio: lambda,
+            element_dofs: st.element_dofs,
         })
     }
 
@@ -233,9 +248,9 @@ impl Linearization {
         }
         let mut e = [0.0; 4];
         for (a, &ga) in self.free_dofs.iter().enumerate() {
-            let fa = (ga % DOF_PER_NODE) / 2;
+            let fa = self.field_of(ga);
             for (b, &gb) in self.free_dofs.iter().enumerate() {
-                if (gb % DOF_PER_NODE) / 2 == fa {
+                if self.field_of(gb) == fa {
                     e[fa] += (v[a].conj() * v[b] * self.mass[(a, b)]).re;
                 }
             }

@@ -19,7 +19,7 @@
 //! moment terms).
 
 use super::aero::{AeroOutputs, SectionAero, section_loads};
-use super::element::{Drive, PHI, PointState, U, V, W, interp, point_state};
+use super::element::{Drive, Frame, PHI, PointState, U, V, W, interp, point_state};
 use super::hermite::gauss_unit;
 use super::model::{BladeModel, DOF_PER_NODE};
 
@@ -148,8 +148,7 @@ impl BladeModel {
         let v3 = |v: [f64; 3]| super::scalar::V3::new(v[0], v[1], v[2]);
         section_loads(
             a,
-            &drive.frame,
-            drive.downwash,
+            &Frame::<f64>::of(drive),
             tip,
             p.theta_hat,
             v3(p.rc),
@@ -187,6 +186,7 @@ impl BladeModel {
             return AeroOutputs::default();
         };
         let drive = self.drive_now(&self.inputs);
+        let frame = Frame::<f64>::of(&drive);
         let lambda = a.inflow_ratio(&drive);
         let (mut thrust, mut torque) = (0.0, 0.0);
         for (e, el) in self.structure.elements.iter().enumerate() {
@@ -202,14 +202,15 @@ impl BladeModel {
                     super::scalar::V3::new(interp(&qd, U, n), interp(&qd, V, n), interp(&qd, W, n));
                 let th = interp(&q, PHI, n) + drive.pitch[0] + self.structure.sc.pretwist * g.x;
                 let tip = a.tip_factor(g.x, lambda);
-                let [fy, fz, _] = section_loads(&a, &drive.frame, drive.downwash, tip, th, rc, rcd);
-                thrust += g.weight * fz;
+                let [fy, fz, _] = section_loads(&a, &frame, tip, th, rc, rcd);
+                // Along the shaft (the blade frame's z when the blade is not flapped).
+                thrust += g.weight * (fy * drive.up[1] + fz * drive.up[2]);
                 torque -= g.weight * fy * (a.root_offset + rc.x);
             }
         }
         thrust *= a.blade_count;
         torque *= a.blade_count;
-        let omega = drive.frame.omega[2];
+        let omega = drive.rotor[0];
         let unit = a.thrust_unit(omega);
         let (ct, cq) = if unit > 0.0 {
             (thrust / unit, torque / (unit * a.radius))
@@ -341,7 +342,7 @@ impl BladeModel {
         let drive = self.drive_now(&self.inputs);
         let r = self.structure.length;
         let m = self.structure.sc.m;
-        let omega = drive.frame.omega[2];
+        let omega = drive.rotor[0];
         let moment_scale = m * omega * omega * r * r;
         let shear_scale = m * omega * omega * r;
         let nd = |v: f64, s: f64| if s > 0.0 { v / s } else { 0.0 };

@@ -37,12 +37,15 @@ pub mod aero;
 pub mod banded;
 pub mod element;
 pub mod hermite;
+pub mod hub;
 pub mod kinematics;
 pub mod linearize;
 pub mod loads;
 pub mod model;
 pub mod scalar;
 pub mod section;
+#[cfg(test)]
+mod articulated_tests;
 #[cfg(test)]
 mod testing;
 

@@ -36,12 +36,13 @@ use super::aero::{
     AeroConfig, AeroParams, PitchControls, element_thrust_terms, momentum_inflow,
     subtract_element_aero,
 };
-use super::banded::BandMatrix;
-use super::element::{Drive, SectionConstants, element_forces};
+use super::banded::BorderedBand;
+use super::element::{Drive, Frame, SectionConstants, element_forces};
 use super::hermite::Element;
+use super::hub::{ArticulatedHub, HingeAxis, HubGeometry, blade_frame};
 use super::kinematics::{FrameMotion, RigidMotion, RotorSpeed};
 use super::loads::STATION_COUNT;
-use super::scalar::Dual;
+use super::scalar::{Dual, Over, Real};
 use super::section::SectionProperties;
 use serde::{Deserialize, Serialize};
 
@@ -96,8 +97,11 @@ pub struct BladeConfig {
     pub section: SectionProperties,
     /// Number of finite elements (`blade.elements`).
     pub elements: usize,
-    /// Radial distance of the blade root from the shaft, m (hingeless hub).
+    /// Radial distance of the blade root from the shaft (hingeless hub), or from the pitch
+    /// bearing (articulated hub: `P`), m (`hub.blade_root_offset`).
     pub root_offset: f64,
+    /// The fully articulated hub (`hub.type = articulated`); `None`: hingeless.
+    pub articulated: Option<ArticulatedHub>,
     /// Gravity magnitude along hub -Z, m/s^2; 0 turns gravity off (default).
     pub gravity: f64,
     /// Stiffness-proportional (Kelvin-Voigt) structural damping coefficient, s (default 0).
@@ -116,6 +120,7 @@ impl Default for BladeConfig {
             section: SectionProperties::seed_blade(),
             elements: DEFAULT_ELEMENTS,
             root_offset: 0.0,
+            articulated: None,
             gravity: 0.0,
             structural_damping: 0.0,
             mesh_grading: DEFAULT_MESH_GRADING,
@@ -133,6 +138,16 @@ fn invalid(name: &'static str, value: f64, allowed: &str) -> BladeError {
 }
 
 impl BladeConfig {
+    /// Radial distance of the blade root from the shaft at zero hinge angles, m.
+    pub fn root_radius(&self) -> f64 {
+        match &self.articulated {
+            None => self.root_offset,
+            Some(h) => {
+                h.flap_hinge_offset + h.lag_hinge_offset + h.pitch_link_offset + self.root_offset
+            }
+        }
+    }
+
     /// Checks the configuration; errors name the FMU variable.
     pub fn validate(&self) -> Result<(), BladeError> {
         if !(self.length.is_finite() && self.length > 0.0 && self.length <= 100.0) {
@@ -162,6 +177,9 @@ impl BladeConfig {
                 self.root_offset,
                 "in [0, 10 blade.length] m",
             ));
+        }
+        if let Some(h) = &self.articulated {
+            h.validate(self.length)?;
         }
         if !(self.gravity.is_finite() && self.gravity >= 0.0 && self.gravity < 1000.0) {
             return Err(invalid(
@@ -285,24 +303,35 @@ pub struct BladeState {
     pub inflow: f64,
 }
 
-const FRAME_LEN: usize = 15;
+/// A drive's frame motion (15), rotor speed and acceleration (2) and up direction (3).
+const FRAME_LEN: usize = 20;
 
-fn frame_to(f: &FrameMotion, out: &mut Vec<f64>) {
+fn frame_to(d: &Drive, out: &mut Vec<f64>) {
+    let f = &d.frame;
     out.extend_from_slice(&f.omega);
     out.extend_from_slice(&f.alpha);
     out.extend_from_slice(&f.velocity);
     out.extend_from_slice(&f.acceleration);
     out.extend_from_slice(&f.gravity);
+    out.extend_from_slice(&d.rotor);
+    out.extend_from_slice(&d.up);
 }
 
-fn frame_from(s: &[f64]) -> FrameMotion {
+/// The drive of [`frame_to`]'s values, the pitch and the downwash.
+fn drive_from(s: &[f64], pitch: [f64; 3], downwash: f64) -> Drive {
     let a = |i: usize| [s[i], s[i + 1], s[i + 2]];
-    FrameMotion {
-        omega: a(0),
-        alpha: a(3),
-        velocity: a(6),
-        acceleration: a(9),
-        gravity: a(12),
+    Drive {
+        frame: FrameMotion {
+            omega: a(0),
+            alpha: a(3),
+            velocity: a(6),
+            acceleration: a(9),
+            gravity: a(12),
+        },
+        rotor: [s[15], s[16]],
+        pitch,
+        downwash,
+        up: a(17),
     }
 }
 
@@ -323,7 +352,7 @@ impl BladeState {
     }
 
     /// Flat layout: `[n, t, psi, eta, theta, has_anchor, q, q', q'', a,
-    /// (dt, frame(15), pitch(3), downwash, q, q', q'') if has_anchor, inflow]`.
+    /// (dt, frame(20), pitch(3), downwash, q, q', q'') if has_anchor, inflow]`.
     pub fn to_vec(&self) -> Vec<f64> {
         let n = self.q.len();
         let mut v = Vec::with_capacity(7 + 7 * n + 20);
@@ -341,7 +370,7 @@ impl BladeState {
         v.extend_from_slice(&self.accel_aux);
         if let Some(a) = &self.anchor {
             v.push(a.dt);
-            frame_to(&a.drive.frame, &mut v);
+            frame_to(&a.drive, &mut v);
             v.extend_from_slice(&a.drive.pitch);
             v.push(a.drive.downwash);
             v.extend_from_slice(&a.q);
@@ -377,11 +406,11 @@ impl BladeState {
             let a = b + 1 + FRAME_LEN + 4;
             Some(TangentAnchor {
                 dt: s[b],
-                drive: Drive {
-                    frame: frame_from(&s[b + 1..b + 1 + FRAME_LEN]),
-                    pitch: [s[a - 4], s[a - 3], s[a - 2]],
-                    downwash: s[a - 1],
-                },
+                drive: drive_from(
+                    &s[b + 1..b + 1 + FRAME_LEN],
+                    [s[a - 4], s[a - 3], s[a - 2]],
+                    s[a - 1],
+                ),
                 q: s[a..a + n].to_vec(),
                 qd: s[a + n..a + 2 * n].to_vec(),
                 qdd: s[a + 2 * n..a + 3 * n].to_vec(),
@@ -410,8 +439,15 @@ pub struct Structure {
     pub sc: SectionConstants,
     pub elements: Vec<Element>,
     pub ndof: usize,
+    /// Unknowns of the elements' nodes (the first ones); the articulated hub's flap and lag
+    /// angles follow them (`ndof = element_dofs + hinge_dofs`).
+    pub element_dofs: usize,
+    pub hinge_dofs: usize,
+    /// The articulated hub and its chain's geometry (None: hingeless).
+    pub hub: Option<(ArticulatedHub, HubGeometry)>,
     pub fixed: Vec<bool>,
     pub length: f64,
+    /// Radial distance of the root from the shaft at zero hinge angles, m.
     pub root_offset: f64,
     pub gravity: f64,
     /// The aerodynamics (None when off).
@@ -452,8 +488,17 @@ impl Structure {
             elements.push(Element::new(x, h));
             x += h;
         }
-        let ndof = DOF_PER_NODE * (ne + 1);
+        let element_dofs = DOF_PER_NODE * (ne + 1);
+        let hub = config
+            .articulated
+            .map(|h| (h, h.geometry(config.root_offset)));
+        let hinge_dofs = if hub.is_some() { 2 } else { 0 };
+        let ndof = element_dofs + hinge_dofs;
         let mut fixed = vec![false; ndof];
+        if let Some((h, _)) = &hub {
+            fixed[element_dofs] = h.flap.locked;
+            fixed[element_dofs + 1] = h.lag.locked;
+        }
         // Cantilever root: u = v = v' = w = w' = phi = 0 (seed, "Cantilever Blade Boundary
         // Conditions"); u' free; phi' = 0 (warping restraint) only with a warping rigidity.
         for k in [0, 2, 3, 4, 5, 6] {
@@ -462,13 +507,14 @@ impl Structure {
         if config.section.ec1 > 0.0 {
             fixed[7] = true;
         }
-        let radius = config.root_offset + config.length;
+        let root_radius = config.root_radius();
+        let radius = root_radius + config.length;
         let mut hh_shape = Vec::new();
         if aero.hh_amplitude != 0.0 {
             hh_shape = vec![0.0; ndof];
             for (e, el) in elements.iter().enumerate() {
                 for g in &el.gauss {
-                    let r = (config.root_offset + g.x) / radius;
+                    let r = (root_radius + g.x) / radius;
                     let p = aero.hh_amplitude * r * r * g.weight;
                     let o = DOF_PER_NODE * e;
                     for (k, idx) in [4, 5, 12, 13].into_iter().enumerate() {
@@ -481,18 +527,16 @@ impl Structure {
             sc: SectionConstants::new(&config.section, config.structural_damping),
             elements,
             ndof,
+            element_dofs,
+            hinge_dofs,
+            hub,
             fixed,
             length: config.length,
-            root_offset: config.root_offset,
+            root_offset: root_radius,
             gravity: config.gravity,
-            aero: aero.enabled.then(|| {
-                AeroParams::new(
-                    aero,
-                    config.section.chord,
-                    config.root_offset,
-                    config.length,
-                )
-            }),
+            aero: aero
+                .enabled
+                .then(|| AeroParams::new(aero, config.section.chord, root_radius, config.length)),
             hh_shape,
             hh_harmonic: aero.hh_harmonic as f64,
             hh_phase: aero.hh_phase,
@@ -524,7 +568,7 @@ impl Structure {
         let Some(p) = &self.aero else {
             return (0.0, 0.0);
         };
-        let unit = p.thrust_unit(drive.frame.omega[2]);
+        let unit = p.thrust_unit(drive.rotor[0]);
         if unit <= 0.0 || !unit.is_finite() {
             return (0.0, 0.0);
         }
@@ -566,7 +610,7 @@ impl Structure {
         let zero = vec![0.0; self.ndof];
         let mut lambda = lambda0;
         for _ in 0..200 {
-            let wr = drive_at(0.0).frame.omega[2] * p.radius;
+            let wr = drive_at(0.0).rotor[0] * p.radius;
             let drive = drive_at(lambda * wr);
             self.solve_static(&drive, f_ext, q, tol)?;
             let next = self.momentum_inflow(&drive, q, &zero);
@@ -578,39 +622,165 @@ impl Structure {
             }
         }
         Err(BladeError::NoEquilibrium {
-            omega: drive_at(0.0).frame.omega[2],
+            omega: drive_at(0.0).rotor[0],
             residual: f64::NAN,
         })
     }
 
-    /// The drive of the hingeless hub at azimuth `psi`.
+    /// The drive at azimuth `psi`: for the hingeless hub its frame; for the articulated one
+    /// the frame at zero hinge angles (see [`at_hinges`](Self::at_hinges)).
     pub fn drive(&self, psi: f64, omega: f64, omega_dot: f64, pitch: [f64; 3]) -> Drive {
-        Drive {
-            frame: RigidMotion::hingeless(psi, omega, omega_dot, self.root_offset).frame_motion([
+        let root = if self.hub.is_some() {
+            0.0
+        } else {
+            self.root_offset
+        };
+        let mut d = Drive {
+            frame: RigidMotion::hingeless(psi, omega, omega_dot, root).frame_motion([
                 0.0,
                 0.0,
                 -self.gravity,
             ]),
+            rotor: [omega, omega_dot],
             pitch,
             downwash: 0.0,
+            up: [0.0, 0.0, 1.0],
+        };
+        if self.hub.is_some() {
+            let z = vec![0.0; self.ndof];
+            self.at_hinges(&mut d, &z, &z, &z);
+        }
+        d
+    }
+
+    /// The hinge angle, rate and acceleration of hinge `k` (0 flap, 1 lag) in the unknowns.
+    #[inline]
+    fn hinge_of<T: Real>(&self, q: &[T], qd: &[T], qdd: &[T], k: usize) -> [T; 3] {
+        let i = self.element_dofs + k;
+        [q[i], qd[i], qdd[i]]
+    }
+
+    /// Sets the drive's frame (and up direction) to the articulated hub's at the hinge motion
+    /// in `q`, `qd`, `qdd` (nothing for the hingeless hub).
+    pub fn at_hinges(&self, drive: &mut Drive, q: &[f64], qd: &[f64], qdd: &[f64]) {
+        let Some((_, geometry)) = &self.hub else {
+            return;
+        };
+        let b = blade_frame(
+            geometry,
+            drive.rotor[0],
+            drive.rotor[1],
+            self.hinge_of(q, qd, qdd, 0),
+            self.hinge_of(q, qd, qdd, 1),
+        );
+        let arr = |v: super::scalar::V3<f64>| [v.x, v.y, v.z];
+        drive.frame = FrameMotion {
+            omega: arr(b.omega),
+            alpha: arr(b.alpha),
+            velocity: arr(b.velocity),
+            acceleration: arr(b.acceleration),
+            gravity: arr(b.up.scale(-self.gravity)),
+        };
+        drive.up = arr(b.up);
+    }
+
+    /// The frame the elements see: the drive's (hingeless hub), or the articulated hub's at
+    /// the hinge motion `beta`, `zeta` (angle, rate, acceleration) in the unknowns' scalar.
+    fn frame<F: Real>(&self, drive: &Drive, beta: [F; 3], zeta: [F; 3]) -> Frame<F> {
+        let Some((_, geometry)) = &self.hub else {
+            return Frame::of(drive);
+        };
+        let b = blade_frame(geometry, drive.rotor[0], drive.rotor[1], beta, zeta);
+        Frame {
+            omega: b.omega,
+            alpha: b.alpha,
+            velocity: b.velocity,
+            // Minus gravity, which is -g along the shaft.
+            acceleration: b.acceleration.plus(b.up.scale(self.gravity)),
+            pitch: drive.pitch.map(F::cst),
+            downwash: b.up.scale(drive.downwash),
+            hinges: Some(b.hinges),
+        }
+    }
+
+    /// Hinge springs and dampers: `(stiffness, damping)` of hinge `k`.
+    fn hinge_spring(&self, k: usize) -> (f64, f64) {
+        match &self.hub {
+            Some((h, _)) => {
+                let hinge = if k == 0 { h.flap } else { h.lag };
+                (hinge.stiffness, hinge.damping)
+            }
+            None => (0.0, 0.0),
+        }
+    }
+
+    /// Generalized forces on the hinge rows of loads along the undeformed blade at zero hinge
+    /// angles: distributed `(lag, flap)` per unit length `load(x)`, and tip forces.
+    fn add_hinge_moments(
+        &self,
+        load: impl Fn(f64) -> (f64, f64),
+        tip: (f64, f64),
+        out: &mut [f64],
+    ) {
+        let Some((_, geometry)) = &self.hub else {
+            return;
+        };
+        let b = blade_frame::<f64>(geometry, 0.0, 0.0, [0.0; 3], [0.0; 3]);
+        let moment = |x: f64, fy: f64, fz: f64, h: &HingeAxis<f64>| {
+            let arm = super::scalar::V3::new(x - h.point.x, -h.point.y, -h.point.z);
+            arm.cross(super::scalar::V3::new(0.0, fy, fz)).dot(h.axis)
+        };
+        for (k, h) in b.hinges.iter().enumerate() {
+            let mut m = moment(self.length, tip.0, tip.1, h);
+            for el in &self.elements {
+                for g in &el.gauss {
+                    let (fy, fz) = load(g.x);
+                    m += g.weight * moment(g.x, fy, fz, h);
+                }
+            }
+            out[self.element_dofs + k] += m;
         }
     }
 
     /// Internal plus inertial forces (no external loads): `out = f(q, q', q'')`.
     pub fn forces(&self, drive: &Drive, q: &[f64], qd: &[f64], qdd: &[f64], out: &mut [f64]) {
         out.iter_mut().for_each(|v| *v = 0.0);
+        let (beta, zeta) = if self.hub.is_some() {
+            (self.hinge_of(q, qd, qdd, 0), self.hinge_of(q, qd, qdd, 1))
+        } else {
+            ([0.0; 3], [0.0; 3])
+        };
+        let frame = self.frame(drive, beta, zeta);
+        let lambda = self.aero.map_or(0.0, |p| p.inflow_ratio(drive));
         let mut fe = [0.0; 16];
+        let mut hinge = [0.0; 2];
         for (e, el) in self.elements.iter().enumerate() {
             let o = DOF_PER_NODE * e;
             let qe: &[f64; 16] = q[o..o + 16].try_into().expect("element slice");
             let qde: &[f64; 16] = qd[o..o + 16].try_into().expect("element slice");
             let qdde: &[f64; 16] = qdd[o..o + 16].try_into().expect("element slice");
-            element_forces(el, &self.sc, drive, qe, qde, qdde, &mut fe);
+            element_forces(el, &self.sc, &frame, qe, qde, qdde, &mut fe, &mut hinge);
             if let Some(p) = &self.aero {
-                subtract_element_aero(el, p, drive, self.sc.pretwist, qe, qde, &mut fe);
+                subtract_element_aero(
+                    el,
+                    p,
+                    &frame,
+                    lambda,
+                    self.sc.pretwist,
+                    qe,
+                    qde,
+                    &mut fe,
+                    &mut hinge,
+                );
             }
             for (r, f) in out[o..o + 16].iter_mut().zip(fe.iter()) {
                 *r += f;
+            }
+        }
+        if self.hub.is_some() {
+            for (k, angle) in [beta, zeta].iter().enumerate() {
+                let (ks, cs) = self.hinge_spring(k);
+                out[self.element_dofs + k] = hinge[k] + ks * angle[0] + cs * angle[1];
             }
         }
     }
@@ -626,25 +796,93 @@ impl Structure {
         coef: [f64; 3],
         mut sink: impl FnMut(usize, usize, f64),
     ) {
-        let mut out = [Dual::<16>::seeded(0.0, 0, 0.0); 16];
+        if self.hub.is_none() {
+            let frame = Frame::<f64>::of(drive);
+            self.assemble_jacobian::<16, f64>(&frame, drive, q, qd, qdd, coef, &mut sink);
+            return;
+        }
+        // The hinge angles are seeds 16 and 17 of every element's dual numbers.
+        let seed = |k: usize| -> [Dual<18>; 3] {
+            let [a, ad, add] = self.hinge_of(q, qd, qdd, k);
+            [
+                Dual::seeded(a, 16 + k, coef[0]),
+                Dual::seeded(ad, 16 + k, coef[1]),
+                Dual::seeded(add, 16 + k, coef[2]),
+            ]
+        };
+        let frame = self.frame(drive, seed(0), seed(1));
+        self.assemble_jacobian::<18, Dual<18>>(&frame, drive, q, qd, qdd, coef, &mut sink);
+        for k in 0..2 {
+            let (ks, cs) = self.hinge_spring(k);
+            let i = self.element_dofs + k;
+            sink(i, i, coef[0] * ks + coef[1] * cs);
+        }
+    }
+
+    /// The elements' part of [`jacobian`](Self::jacobian): seeds 0..16 are the element's
+    /// unknowns, 16 and 17 (when `N = 18`) the hinge angles.
+    #[allow(clippy::too_many_arguments)]
+    fn assemble_jacobian<const N: usize, F: Real>(
+        &self,
+        frame: &Frame<F>,
+        drive: &Drive,
+        q: &[f64],
+        qd: &[f64],
+        qdd: &[f64],
+        coef: [f64; 3],
+        sink: &mut impl FnMut(usize, usize, f64),
+    ) where
+        Dual<N>: Over<F>,
+    {
+        let lambda = self.aero.map_or(0.0, |p| p.inflow_ratio(drive));
+        let column = |o: usize, j: usize| {
+            if j < 16 {
+                o + j
+            } else {
+                self.element_dofs + j - 16
+            }
+        };
+        let zero = Dual::<N>::cst(0.0);
+        let mut out = [zero; 16];
+        let mut hinge = [zero; 2];
         for (e, el) in self.elements.iter().enumerate() {
             let o = DOF_PER_NODE * e;
-            let qe: [Dual<16>; 16] = std::array::from_fn(|j| Dual::seeded(q[o + j], j, coef[0]));
-            let qde: [Dual<16>; 16] = std::array::from_fn(|j| Dual::seeded(qd[o + j], j, coef[1]));
-            let qdde: [Dual<16>; 16] =
-                std::array::from_fn(|j| Dual::seeded(qdd[o + j], j, coef[2]));
-            element_forces(el, &self.sc, drive, &qe, &qde, &qdde, &mut out);
+            let qe: [Dual<N>; 16] = std::array::from_fn(|j| Dual::seeded(q[o + j], j, coef[0]));
+            let qde: [Dual<N>; 16] = std::array::from_fn(|j| Dual::seeded(qd[o + j], j, coef[1]));
+            let qdde: [Dual<N>; 16] = std::array::from_fn(|j| Dual::seeded(qdd[o + j], j, coef[2]));
+            hinge = [zero; 2];
+            element_forces(el, &self.sc, frame, &qe, &qde, &qdde, &mut out, &mut hinge);
             if let Some(p) = &self.aero {
-                subtract_element_aero(el, p, drive, self.sc.pretwist, &qe, &qde, &mut out);
+                subtract_element_aero(
+                    el,
+                    p,
+                    frame,
+                    lambda,
+                    self.sc.pretwist,
+                    &qe,
+                    &qde,
+                    &mut out,
+                    &mut hinge,
+                );
             }
             for (i, r) in out.iter().enumerate() {
                 for (j, d) in r.d.iter().enumerate() {
                     if *d != 0.0 {
-                        sink(o + i, o + j, *d);
+                        sink(o + i, column(o, j), *d);
+                    }
+                }
+            }
+            if N > 16 {
+                for (k, r) in hinge.iter().enumerate() {
+                    for (j, d) in r.d.iter().enumerate() {
+                        if *d != 0.0 {
+                            sink(self.element_dofs + k, column(o, j), *d);
+                        }
                     }
                 }
             }
         }
+        let _ = hinge;
     }
 
     /// Generalized external forces of the loads.
@@ -661,6 +899,16 @@ impl Structure {
             table[k] * (1.0 - t) + table[k + 1] * t
         };
         let any = |t: &[f64; STATION_COUNT]| t.iter().any(|v| *v != 0.0);
+        self.add_hinge_moments(
+            |x| {
+                (
+                    interp(&loads.station_lag, x),
+                    interp(&loads.station_flap, x),
+                )
+            },
+            (loads.tip_lag, loads.tip_flap),
+            out,
+        );
         if !(any(&loads.station_flap) || any(&loads.station_lag) || any(&loads.station_pitch)) {
             return;
         }
@@ -693,6 +941,7 @@ impl Structure {
         let r = self.length;
         (0..self.ndof)
             .map(|i| match i % DOF_PER_NODE {
+                _ if i >= self.element_dofs => r,
                 0 | 2 | 4 => 1.0,
                 7 => r * r,
                 _ => r,
@@ -723,7 +972,7 @@ impl Structure {
         let zero = vec![0.0; n];
         let mut tols = self.tolerances(tol);
         let mut r = vec![0.0; n];
-        let mut band = BandMatrix::new(n, 15, 15);
+        let mut band = BorderedBand::new(n, self.hinge_dofs, 15, 15);
         // Floor the tolerance at the rounding level of the largest force in play.
         self.forces(drive, q, &zero, &zero, &mut r);
         let fmag = r
@@ -732,15 +981,10 @@ impl Structure {
             .fold(0.0f64, |a, b| a.max(b.abs()));
         let floor = 1e3 * f64::EPSILON * fmag;
         let r_len = self.length;
-        for (i, t) in tols.iter_mut().enumerate() {
-            let unit = match i % DOF_PER_NODE {
-                0 | 2 | 4 => 1.0,
-                7 => r_len * r_len,
-                _ => r_len,
-            };
+        for (t, unit) in tols.iter_mut().zip(self.row_units()) {
             *t = t.max(floor * unit);
         }
-        let omega = drive.frame.omega[2];
+        let omega = drive.rotor[0];
         let norm = |r: &[f64]| -> f64 {
             r.iter()
                 .zip(tols.iter())
@@ -869,14 +1113,14 @@ pub struct BladeModel {
     pub(crate) inputs: BladeInputs,
     pub(crate) f_ext: Vec<f64>,
     coeffs: GenAlpha,
-    iteration: BandMatrix,
+    iteration: BorderedBand,
     iteration_anchor: Option<TangentAnchor>,
     /// 1 / (length unit of the row): the error norm in force units.
     inv_units: Vec<f64>,
     work: Work,
     backup: BladeState,
     /// Factored mass matrix of the undeformed blade (acceleration jumps at input changes).
-    mass0: BandMatrix,
+    mass0: BorderedBand,
     /// Its diagonal, for the Newton error measure.
     mass_diag: Vec<f64>,
     /// The diagonal of the iteration matrix in use (before factorization): the Newton error
@@ -901,7 +1145,7 @@ impl BladeModel {
         let n = structure.ndof;
         let inv_units = structure.row_units().iter().map(|u| 1.0 / u).collect();
         let state = BladeState::zeros(n);
-        let mut mass0 = BandMatrix::new(n, 15, 15);
+        let mut mass0 = BorderedBand::new(n, structure.hinge_dofs, 15, 15);
         let zero = vec![0.0; n];
         structure.jacobian(
             &Drive::default(),
@@ -916,7 +1160,7 @@ impl BladeModel {
             if structure.fixed[i] {
                 mass0.fix(i);
             }
-            mass_diag[i] = mass0.get(i, i).abs();
+            mass_diag[i] = mass0.diagonal(i).abs();
         }
         mass0.factor().map_err(|_| BladeError::Singular {
             time: 0.0,
@@ -927,7 +1171,7 @@ impl BladeModel {
             mass_diag,
             iteration_diag: vec![0.0; n],
             coeffs: GenAlpha::new(config.solver.rho_inf),
-            iteration: BandMatrix::new(n, 15, 15),
+            iteration: BorderedBand::new(n, structure.hinge_dofs, 15, 15),
             iteration_anchor: None,
             inv_units,
             work: Work {
@@ -1131,7 +1375,7 @@ impl BladeModel {
         let mut r = vec![0.0; n];
         self.structure
             .forces(&drive, &self.state.q, &self.state.qd, &zero, &mut r);
-        let mut m = BandMatrix::new(n, 15, 15);
+        let mut m = BorderedBand::new(n, self.structure.hinge_dofs, 15, 15);
         self.structure.jacobian(
             &drive,
             &self.state.q,
@@ -1344,7 +1588,7 @@ impl BladeModel {
             }
             // Not below the inertia's (the matrix of a stiffness-softened iterate may have a
             // small diagonal); the fixed rows' are 1 and their corrections 0.
-            self.iteration_diag[i] = band.get(i, i).abs().max(self.mass_diag[i] / bp);
+            self.iteration_diag[i] = band.diagonal(i).abs().max(self.mass_diag[i] / bp);
         }
         band.factor().map_err(|_| BladeError::Singular {
             time: self.state.time,
@@ -2228,6 +2472,7 @@ mod tests {
 #[allow(clippy::field_reassign_with_default)]
 mod timing {
     use super::*;
+    use crate::blade::banded::BandMatrix;
 
     /// Cost of the pieces of a Newton iteration (release: `cargo test --release -- --ignored
     /// --nocapture piece_costs`).

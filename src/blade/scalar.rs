@@ -173,6 +173,17 @@ impl<const N: usize> Real for Dual<N> {
     }
 }
 
+/// A scalar that combines with scalars of type `F` (the frame's): `f64` with `f64`, a dual
+/// number with `f64` (a hub whose motion is given) or with itself (hinges that move with the
+/// unknowns).
+pub trait Over<F>:
+    Real + Mul<F, Output = Self> + Add<F, Output = Self> + Sub<F, Output = Self>
+{
+}
+
+impl<T, F> Over<F> for T where T: Real + Mul<F, Output = T> + Add<F, Output = T> + Sub<F, Output = T>
+{}
+
 /// A 3-vector of any [`Real`].
 #[derive(Clone, Copy, Debug)]
 pub struct V3<T> {
@@ -206,6 +217,39 @@ impl<T: Real> V3<T> {
             self.x * w[2] - self.z * w[0],
             self.y * w[0] - self.x * w[1],
         )
+    }
+    /// `w x self` with `w` of the frame's scalar.
+    #[inline(always)]
+    pub fn crossed_by_v<F: Real>(self, w: &V3<F>) -> Self
+    where
+        T: Over<F>,
+    {
+        Self::new(
+            self.z * w.y - self.y * w.z,
+            self.x * w.z - self.z * w.x,
+            self.y * w.x - self.x * w.y,
+        )
+    }
+    /// `self . o` with `o` of the frame's scalar.
+    #[inline(always)]
+    pub fn dot_v<F: Real>(self, o: &V3<F>) -> T
+    where
+        T: Over<F>,
+    {
+        self.x * o.x + self.y * o.y + self.z * o.z
+    }
+    /// `self - o` with `o` of the frame's scalar.
+    #[inline(always)]
+    pub fn minus_v<F: Real>(self, o: &V3<F>) -> Self
+    where
+        T: Over<F>,
+    {
+        Self::new(self.x - o.x, self.y - o.y, self.z - o.z)
+    }
+    /// A constant vector.
+    #[inline(always)]
+    pub fn from_array(a: [f64; 3]) -> Self {
+        Self::new(T::cst(a[0]), T::cst(a[1]), T::cst(a[2]))
     }
     /// `self x o`.
     #[inline(always)]

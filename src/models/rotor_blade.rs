@@ -860,6 +860,7 @@ fn config(values: &Values, r: &Refs) -> BladeConfig {
         mesh_grading: v(r.mesh_grading),
         structural_damping: v(r.structural_damping),
         root_offset: v(r.root_offset),
+        articulated: None,
         gravity: v(r.gravity),
         solver: SolverSettings {
             step: v(r.solver_step),

@@ -1,0 +1,152 @@
+//! The articulated hub held to published numbers (MODEL.md section 8, checks 4 and 7) and to
+//! the hingeless blade it contains (issue 5).
+
+#![allow(clippy::field_reassign_with_default)] // configs read best as default + changes
+
+use super::aero::AeroConfig;
+use super::hub::{ArticulatedHub, Hinge};
+use super::linearize::{Mode, ModeKind};
+use super::model::{BladeConfig, BladeInputs, BladeModel};
+use super::testing::uniform_config;
+
+/// A uniform blade of unit mass per length from the hinge at `e` to the tip at 1 m, rigid
+/// against its hinges: EI = 1e5 N m^2 puts the first elastic modes ~(15.4^2 * 1e5)^(1/2) =
+/// 4.9e3 rad/s above the rigid ones at Omega = 10 rad/s, so the rigid-blade frequencies hold to
+/// ~(Omega / omega_elastic)^2 = 4e-6.
+fn rigid_hinged(e: f64, lag_locked: bool) -> BladeConfig {
+    let mut c = uniform_config(4, 1e5);
+    c.length = 1.0 - e;
+    c.section.ei_flap = 1e5;
+    c.section.gj = 1e3;
+    c.articulated = Some(ArticulatedHub {
+        flap_hinge_offset: e,
+        lag: Hinge {
+            locked: lag_locked,
+            ..Hinge::default()
+        },
+        ..ArticulatedHub::default()
+    });
+    c
+}
+
+fn lowest(modes: &[Mode], kind: ModeKind) -> Mode {
+    *modes
+        .iter()
+        .filter(|m| m.kind == kind)
+        .min_by(|a, b| {
+            a.natural_frequency_rad_s
+                .total_cmp(&b.natural_frequency_rad_s)
+        })
+        .unwrap_or_else(|| panic!("no {kind:?} mode in {modes:?}"))
+}
+
+/// MODEL.md check 4: `nu_flap^2 = 1 + 3e / (2 (1 - e))`, `nu_lag^2 = 3e / (2 (1 - e))` for a
+/// rigid uniform blade hinged at eR, within 0.5% (the check's tolerance; the rigid-blade
+/// approximation alone is good to ~4e-6 here, the mesh is exact for rigid motion).
+#[test]
+fn check4_rigid_hinged_blade_frequencies() {
+    let omega = 10.0;
+    for e in [0.0, 0.05, 0.1] {
+        // A lag hinge on the shaft has no restoring moment (nu_lag = 0): no equilibrium to
+        // linearize about, so it is locked there and the flap frequency alone is checked.
+        let model = BladeModel::new(rigid_hinged(e, e == 0.0)).unwrap();
+        let modes = model.modes(omega, 6).unwrap();
+        let flap = lowest(&modes, ModeKind::Flap).natural_frequency_rad_s / omega;
+        let expected_flap = (1.0 + 1.5 * e / (1.0 - e)).sqrt();
+        assert!(
+            (flap / expected_flap - 1.0).abs() < 5e-3,
+            "e = {e}: flap {flap} /rev, expected {expected_flap}"
+        );
+        if e > 0.0 {
+            let lag = lowest(&modes, ModeKind::Lag).natural_frequency_rad_s / omega;
+            let expected_lag = (1.5 * e / (1.0 - e)).sqrt();
+            assert!(
+                (lag / expected_lag - 1.0).abs() < 5e-3,
+                "e = {e}: lag {lag} /rev, expected {expected_lag}"
+            );
+        }
+    }
+}
+
+/// With both hinges locked and no offsets, the articulated hub is the hingeless one: the
+/// seed's start-up (its blade, 2 s from rest) agrees to the Newton tolerance (tightened here to
+/// 1e-10 of m R g, so the two runs differ only by rounding).
+#[test]
+fn locked_hinges_without_offsets_reproduce_the_hingeless_blade() {
+    let mut hingeless = BladeConfig::default();
+    hingeless.root_offset = 0.1;
+    hingeless.solver.newton_tolerance = 1e-10;
+    let mut articulated = hingeless;
+    articulated.articulated = Some(ArticulatedHub {
+        flap: Hinge {
+            locked: true,
+            ..Hinge::default()
+        },
+        lag: Hinge {
+            locked: true,
+            ..Hinge::default()
+        },
+        ..ArticulatedHub::default()
+    });
+    let inputs = BladeInputs::default();
+    let mut a = BladeModel::new(hingeless).unwrap();
+    let mut b = BladeModel::new(articulated).unwrap();
+    a.initialize(0.0, &inputs).unwrap();
+    b.initialize(0.0, &inputs).unwrap();
+    let (mut worst, mut scale) = (0.0f64, 0.0f64);
+    for k in 0..200 {
+        let t = k as f64 * 0.01;
+        a.step(t, 0.01, &inputs).unwrap();
+        b.step(t, 0.01, &inputs).unwrap();
+        let (oa, ob) = (a.outputs(), b.outputs());
+        scale = scale.max(oa.tip.lag.abs());
+        worst = worst
+            .max((oa.tip.lag - ob.tip.lag).abs())
+            .max((oa.tip.axial - ob.tip.axial).abs());
+        assert!(
+            (oa.root.lag_moment - ob.root.lag_moment).abs()
+                <= 1e-6 * (1.0 + oa.root.lag_moment.abs())
+        );
+    }
+    assert!(scale > 1e-5, "no lag motion to compare");
+    assert!(
+        worst <= 1e-7 * scale,
+        "differ by {worst:e} m of {scale:e} m"
+    );
+}
+
+/// MODEL.md check 7 for the hinged rigid blade in hover (hinge on the shaft, lag locked,
+/// no profile drag, no tip loss): coning `beta0 = gamma / 8 (theta - 4 lambda / 3)` and flap
+/// damping ratio `gamma / 16`, with the Lock number `gamma = rho a c R^4 / I_beta`,
+/// `I_beta = m R^3 / 3`, within 2% (the check's tolerance; the classical results drop the
+/// terms of order beta^2 and the inflow's change with the flapping, both well below it here).
+#[test]
+fn check7_hinged_blade_coning_and_flap_damping_in_hover() {
+    let cfg = rigid_hinged(0.0, true);
+    let (m, r, c) = (cfg.section.mass_per_length, cfg.length, cfg.section.chord);
+    let aero = AeroConfig {
+        enabled: true,
+        drag_coefficient: 0.0,
+        tip_loss: false,
+        ..AeroConfig::default()
+    };
+    let gamma = aero.air_density * aero.lift_slope * c * r.powi(4) / (m * r.powi(3) / 3.0);
+    let model = BladeModel::with_aero(cfg, aero).unwrap();
+    for theta in [0.08, 0.15] {
+        let lin = model.linearize_at(30.0, theta).unwrap();
+        let beta0 = lin.equilibrium[lin.element_dofs];
+        let lambda = lin.inflow_ratio;
+        let expected = gamma / 8.0 * (theta - 4.0 * lambda / 3.0);
+        assert!(
+            (beta0 / expected - 1.0).abs() < 0.02,
+            "theta {theta}: coning {beta0} rad, expected {expected} (gamma {gamma}, lambda {lambda})"
+        );
+        let flap = lowest(&lin.modes(4).unwrap(), ModeKind::Flap);
+        assert!(
+            (flap.damping_ratio / (gamma / 16.0) - 1.0).abs() < 0.02,
+            "theta {theta}: flap damping {} expected {}",
+            flap.damping_ratio,
+            gamma / 16.0
+        );
+    }
+}
