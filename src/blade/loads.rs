@@ -84,6 +84,19 @@ pub struct Energies {
     pub rotating_frame: f64,
 }
 
+/// The articulated hub's hinges (zero for the hingeless hub): angles (rad; flap up, lag
+/// positive as the chain of seed Table 1 turns it), rates (rad/s), and the moments of the
+/// hinge springs and dampers (N m).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct HingeOutputs {
+    pub flap: f64,
+    pub lag: f64,
+    pub flap_rate: f64,
+    pub lag_rate: f64,
+    pub flap_moment: f64,
+    pub lag_moment: f64,
+}
+
 /// All outputs at the state's time.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct BladeOutputs {
@@ -98,6 +111,7 @@ pub struct BladeOutputs {
     pub hub_moment: [f64; 3],
     pub stations: [Station; STATION_COUNT],
     pub energy: Energies,
+    pub hinge: HingeOutputs,
     /// Rotor thrust, torque, power, coefficients, inflow and sectional airloads (zero when
     /// the aerodynamics is off).
     pub aero: AeroOutputs,
@@ -372,7 +386,28 @@ impl BladeModel {
         // Hub loads: force on the hub and its moment about the hub centre, then to hub axes.
         let f = [root.tension, root.lag_shear, root.flap_shear];
         let mroot = [root.torque, -root.flap_moment, root.lag_moment];
-        let d = [self.structure.root_offset, 0.0, 0.0];
+        let (f, mroot, d) = match &self.structure.hub {
+            None => (f, mroot, [self.structure.root_offset, 0.0, 0.0]),
+            Some((_, geometry)) => {
+                // From the root's axes to the rotating hub's through the hinges.
+                let i = self.structure.element_dofs;
+                let b = super::hub::blade_frame::<f64>(
+                    geometry,
+                    0.0,
+                    0.0,
+                    [q[i], 0.0, 0.0],
+                    [q[i + 1], 0.0, 0.0],
+                );
+                let rot = |v: [f64; 3]| {
+                    std::array::from_fn(|r| (0..3).map(|c| b.rotation[r][c] * v[c]).sum())
+                };
+                (
+                    rot(f),
+                    rot(mroot),
+                    [b.position.x, b.position.y, b.position.z],
+                )
+            }
+        };
         let dxf = cross(d, f);
         let mh = [mroot[0] + dxf[0], mroot[1] + dxf[1], mroot[2] + dxf[2]];
         let (sp, cp) = self.state.azimuth.sin_cos();
@@ -392,6 +427,7 @@ impl BladeModel {
             hub_moment: rot(mh),
             stations,
             energy: self.energies(),
+            hinge: self.hinge_outputs(),
             aero: self.aero_outputs(),
         }
     }

@@ -34,6 +34,8 @@
 //! ```
 
 pub mod aero;
+#[cfg(test)]
+mod articulated_tests;
 pub mod banded;
 pub mod element;
 pub mod hermite;
@@ -44,8 +46,6 @@ pub mod loads;
 pub mod model;
 pub mod scalar;
 pub mod section;
-#[cfg(test)]
-mod articulated_tests;
 #[cfg(test)]
 mod testing;
 

@@ -704,6 +704,10 @@ impl Structure {
     }
 
     /// Hinge springs and dampers: `(stiffness, damping)` of hinge `k`.
+    pub fn hinge_spring_of(&self, k: usize) -> (f64, f64) {
+        self.hinge_spring(k)
+    }
+
     fn hinge_spring(&self, k: usize) -> (f64, f64) {
         match &self.hub {
             Some((h, _)) => {
@@ -1293,7 +1297,32 @@ impl BladeModel {
         if let Some(a) = &self.structure.aero {
             d.downwash = lambda * w * a.radius;
         }
+        // The articulated blade's frame at the state's hinge motion (the Newton iterations
+        // recompute it at each iterate's).
+        let st = &self.state;
+        self.structure.at_hinges(&mut d, &st.q, &st.qd, &st.qdd);
         d
+    }
+
+    /// The hinge angles, rates and moments (spring and damper) at the state (zero for the
+    /// hingeless hub).
+    pub fn hinge_outputs(&self) -> super::loads::HingeOutputs {
+        let st = &self.structure;
+        if st.hub.is_none() {
+            return Default::default();
+        }
+        let (q, qd) = (&self.state.q, &self.state.qd);
+        let i = st.element_dofs;
+        let (kf, cf) = st.hinge_spring_of(0);
+        let (kl, cl) = st.hinge_spring_of(1);
+        super::loads::HingeOutputs {
+            flap: q[i],
+            lag: q[i + 1],
+            flap_rate: qd[i],
+            lag_rate: qd[i + 1],
+            flap_moment: kf * q[i] + cf * qd[i],
+            lag_moment: kl * q[i + 1] + cl * qd[i + 1],
+        }
     }
 
     fn drive_with(&self, inputs: &BladeInputs, controls: &PitchControls) -> Drive {

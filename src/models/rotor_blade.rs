@@ -5,6 +5,7 @@
 //! Glue only: the variable table (FMU.md names) and the mapping of values to the physics.
 
 use crate::blade::aero::MAX_CONTROL_ANGLE;
+use crate::blade::hub::{ArticulatedHub, Hinge};
 use crate::blade::{AeroConfig, Mode, ModeKind, PitchControls};
 use crate::blade::{
     BladeConfig, BladeError, BladeInputs, BladeModel, BladeOutputs, BladeState, ExternalLoads,
@@ -29,6 +30,27 @@ pub const SPEED_MODE: EnumType = EnumType {
         ),
     ],
 };
+
+/// `hub.type`.
+pub const HUB_TYPE: EnumType = EnumType {
+    name: "HubType",
+    items: &[
+        (
+            "hingeless",
+            "The blade clamped at hub.blade_root_offset from the shaft (cantilever root)",
+        ),
+        (
+            "articulated",
+            "Flap hinge at hub.flap_hinge_offset, lag hinge hub.lag_hinge_offset further out, the blade root hub.pitch_link_offset + hub.blade_root_offset beyond it (seed Table 1)",
+        ),
+    ],
+};
+
+/// Defaults of the articulated hub (the seed prints no values): a 4.5% flap hinge offset on
+/// the seed's 1.1 m blade, the lag hinge 2 cm and the pitch bearing 3 cm further out.
+const DEFAULT_FLAP_HINGE_OFFSET: f64 = 0.05;
+const DEFAULT_LAG_HINGE_OFFSET: f64 = 0.02;
+const DEFAULT_PITCH_LINK_OFFSET: f64 = 0.03;
 
 /// `initial.state`.
 pub const INITIAL_STATE: EnumType = EnumType {
@@ -88,6 +110,14 @@ pub struct Refs {
     mesh_grading: u32,
     structural_damping: u32,
     root_offset: u32,
+    hub_type: u32,
+    flap_hinge_offset: u32,
+    lag_hinge_offset: u32,
+    pitch_link_offset: u32,
+    flap_hinge_stiffness: u32,
+    flap_hinge_damping: u32,
+    lag_hinge_stiffness: u32,
+    lag_damper: u32,
     gravity: u32,
     speed_mode: u32,
     spinup_acceleration: u32,
@@ -309,7 +339,57 @@ pub fn table() -> (Vec<Variable>, Refs) {
         "m",
         c.root_offset,
         pos,
-        "Radial distance of the blade root from the shaft (seed: 0)",
+        "Hingeless hub: radial distance of the blade root from the shaft (seed: 0). Articulated: P, from the pitch bearing to the blade root",
+    ));
+    r.hub_type = b.add(
+        Variable::enumeration(
+            "hub.type",
+            Kind::FixedParameter,
+            &HUB_TYPE,
+            "Hingeless (cantilever) or fully articulated hub",
+        )
+        .start(1),
+    );
+    let hub_len = |name: &str, start: f64, desc: &str| {
+        real_param(name, "m", start, pos, desc).range(pos, Some(c.length))
+    };
+    r.flap_hinge_offset = b.add(hub_len(
+        "hub.flap_hinge_offset",
+        DEFAULT_FLAP_HINGE_OFFSET,
+        "E*: distance of the flap hinge from the shaft (articulated hub)",
+    ));
+    r.lag_hinge_offset = b.add(hub_len(
+        "hub.lag_hinge_offset",
+        DEFAULT_LAG_HINGE_OFFSET,
+        "F: distance of the lag hinge outboard of the flap hinge (articulated hub)",
+    ));
+    r.pitch_link_offset = b.add(hub_len(
+        "hub.pitch_link_offset",
+        DEFAULT_PITCH_LINK_OFFSET,
+        "L: distance of the pitch bearing and pitch horn outboard of the lag hinge (articulated hub)",
+    ));
+    let hinge_param = |name: &str, unit: &'static str, desc: &str| {
+        real_param(name, unit, 0.0, pos, desc).range(pos, Some(1e9))
+    };
+    r.flap_hinge_stiffness = b.add(hinge_param(
+        "hub.flap_hinge_stiffness",
+        "N.m/rad",
+        "Spring about the flap hinge (articulated hub; 0: none)",
+    ));
+    r.flap_hinge_damping = b.add(hinge_param(
+        "hub.flap_hinge_damping",
+        "N.m.s/rad",
+        "Damper about the flap hinge (articulated hub; 0: none)",
+    ));
+    r.lag_hinge_stiffness = b.add(hinge_param(
+        "hub.lag_hinge_stiffness",
+        "N.m/rad",
+        "Spring about the lag hinge (articulated hub; 0: none)",
+    ));
+    r.lag_damper = b.add(hinge_param(
+        "hub.lag_damper",
+        "N.m.s/rad",
+        "Lag damper about the lag hinge (articulated hub; 0: none)",
     ));
     r.gravity = b.add(
         real_param(
@@ -579,7 +659,7 @@ pub fn table() -> (Vec<Variable>, Refs) {
         ];
     }
 
-    let scalars: [(&str, &'static str, &str, ScalarOutput); 27] = [
+    let scalars: [(&str, &'static str, &str, ScalarOutput); 33] = [
         ("rotor.omega", "rad/s", "Rotor speed Omega", |o| o.omega),
         (
             "rotor.azimuth",
@@ -668,6 +748,36 @@ pub fn table() -> (Vec<Variable>, Refs) {
             "N.m",
             "Moment of the blade on the hub about its centre, hub Z",
             |o| o.hub_moment[2],
+        ),
+        (
+            "hinge.flap",
+            "rad",
+            "Flap hinge angle beta, positive up (articulated hub; 0 hingeless)",
+            |o| o.hinge.flap,
+        ),
+        (
+            "hinge.lag",
+            "rad",
+            "Lag hinge angle zeta of seed Table 1 (articulated hub; 0 hingeless)",
+            |o| o.hinge.lag,
+        ),
+        ("hinge.flap_rate", "rad/s", "Flap hinge rate", |o| {
+            o.hinge.flap_rate
+        }),
+        ("hinge.lag_rate", "rad/s", "Lag hinge rate", |o| {
+            o.hinge.lag_rate
+        }),
+        (
+            "hinge.flap_moment",
+            "N.m",
+            "Moment of the flap hinge's spring and damper on the blade's flapping",
+            |o| o.hinge.flap_moment,
+        ),
+        (
+            "hinge.lag_moment",
+            "N.m",
+            "Moment of the lag hinge's spring and lag damper",
+            |o| o.hinge.lag_moment,
         ),
         (
             "energy.kinetic",
@@ -860,7 +970,21 @@ fn config(values: &Values, r: &Refs) -> BladeConfig {
         mesh_grading: v(r.mesh_grading),
         structural_damping: v(r.structural_damping),
         root_offset: v(r.root_offset),
-        articulated: None,
+        articulated: (values.integer(r.hub_type) == 2).then(|| ArticulatedHub {
+            flap_hinge_offset: v(r.flap_hinge_offset),
+            lag_hinge_offset: v(r.lag_hinge_offset),
+            pitch_link_offset: v(r.pitch_link_offset),
+            flap: Hinge {
+                stiffness: v(r.flap_hinge_stiffness),
+                damping: v(r.flap_hinge_damping),
+                locked: false,
+            },
+            lag: Hinge {
+                stiffness: v(r.lag_hinge_stiffness),
+                damping: v(r.lag_damper),
+                locked: false,
+            },
+        }),
         gravity: v(r.gravity),
         solver: SolverSettings {
             step: v(r.solver_step),

@@ -185,31 +185,37 @@ def dominant_frequency(t: np.ndarray, y: np.ndarray, oversample: int = 16) -> fl
 
 
 RINGS = [
-    (206.0, "flap"),
-    (206.0, "lag"),
-    (100.0, "flap"),
-    (100.0, "lag"),
+    (206.0, "flap", "hingeless"),
+    (206.0, "lag", "hingeless"),
+    (100.0, "flap", "hingeless"),
+    (100.0, "lag", "hingeless"),
+    # The elastic seed blade on the articulated hub (default offsets, free hinges): its lowest flap and
+    # lag modes are the hinge modes, measured on the hinge angles.
+    (206.0, "flap", "articulated"),
+    (206.0, "lag", "articulated"),
 ]
 
 
-@pytest.mark.parametrize("omega,kind", RINGS, ids=[f"{k}-{w:g}rad_s" for w, k in RINGS])
-def test_free_vibration_rings_at_the_linearized_frequency(rotor_model, rotor, omega, kind):
+@pytest.mark.parametrize("omega,kind,hub", RINGS, ids=[f"{k}-{w:g}rad_s-{h}" for w, k, h in RINGS])
+def test_free_vibration_rings_at_the_linearized_frequency(rotor_model, rotor, omega, kind, hub):
     """A short tip-force pulse at constant rotor speed, from the static equilibrium; the tip then rings
     freely (no damping, no aerodynamics). Its dominant frequency is that of the FMU's lowest mode of this
     kind (mode[k].frequency, rotating frame, linearized at modes.rotor_speed = omega)."""
-    s = rotor(f"ring_{kind}")
-    s.initialize(constant_speed(rotor_model, omega, **{"solver.step": RING_SOLVER_STEP}))
+    s = rotor(f"ring_{kind}_{hub}")
+    s.initialize(constant_speed(rotor_model, omega, **{"solver.step": RING_SOLVER_STEP,
+                                                       "hub.type": enum(rotor_model, "hub.type", hub)}))
     kinds = [s.get([f"mode[{k}].kind"])[0] for k in range(1, 7)]
     freqs = [s.get([f"mode[{k}].frequency"])[0] for k in range(1, 7)]
     flap, lag = enum(rotor_model, "mode[1].kind", "flap"), enum(rotor_model, "mode[1].kind", "lag")
-    assert kinds[0] == flap, f"mode 1 should be the first flap mode at {omega} rad/s: kinds {kinds}, {freqs} Hz"
+    if hub == "hingeless":
+        assert kinds[0] == flap, f"mode 1 should be the first flap mode at {omega} rad/s: kinds {kinds}, {freqs} Hz"
     wanted = flap if kind == "flap" else lag
     assert wanted in kinds, f"no {kind} mode among the first six: kinds {kinds}"
     k_mode = kinds.index(wanted) + 1
     f_mode = freqs[k_mode - 1]
     assert all(math.isfinite(f) and f > 0 for f in freqs), freqs
 
-    tip = f"tip.{kind}"
+    tip = f"tip.{kind}" if hub == "hingeless" else f"hinge.{kind}"
     y0 = s.get([tip])[0]
     force = f"tip.force_{kind}"
     s.set({force: PULSE_FORCE})
@@ -225,6 +231,13 @@ def test_free_vibration_rings_at_the_linearized_frequency(rotor_model, rotor, om
     assert 0 < amplitude < 1e-2 * length, f"ring amplitude {amplitude} m: not a small-amplitude free vibration"
 
     measured = dominant_frequency(t, y)
+    if hub == "articulated":
+        # A tip pulse puts most of the hinge angle's motion into the first elastic flap mode of the hinged
+        # blade (the rigid flapping mode's line is the smaller one): the line must be that of one of the FMU's
+        # modes of this kind, the nearest.
+        same = [k for k in range(1, 7) if kinds[k - 1] == wanted]
+        k_mode = min(same, key=lambda k: abs(freqs[k - 1] - measured))
+        f_mode = freqs[k_mode - 1]
     print(f"{tip} at {omega} rad/s: {measured:.4f} Hz over {t[-1] - t[0]:.2f} s, mode[{k_mode}] {f_mode:.4f} Hz, "
           f"{measured / f_mode - 1:+.2e}; amplitude {amplitude:.3e} m")
     assert measured == pytest.approx(f_mode, rel=FREQUENCY_RTOL), (
@@ -646,3 +659,34 @@ def test_nan_input_is_refused_with_a_message(rotor_model, rotor):
         refused = e
     text = _refusal(s, "tip.force_flap", refused, "NaN")
     assert "finite" in text.lower(), f"the message does not say the allowed range (finite values):\n{text}"
+
+
+# --------------------------------------------------------------------------------------------------
+# The articulated hub in the seed's start-up
+
+def test_seed_case_with_the_articulated_hub_runs_stably(rotor_model, rotor_simulate):
+    """The seed's start-up (20.6 rad/s^2 for 10 s, then 206 rad/s to 15 s) on the articulated hub. A free lag
+    hinge has no restoring moment at rest, so the start-up's Euler moment would turn the blade round its lag
+    hinge: a lag spring (50 N m/rad) and damper (5 N m s/rad) hold it, as lag stops and dampers do on a real
+    hub. Then the quasi-static lag angle at the start, -I_lag Omega_dot / k (I_lag about the lag hinge of the
+    blade from L + P beyond it), is the largest, and the lag angle returns to zero at constant speed."""
+    k, c = 50.0, 5.0
+    run = rotor_simulate({"hub.type": enum(rotor_model, "hub.type", "articulated"), "hub.lag_hinge_stiffness": k,
+                          "hub.lag_damper": c}, stop_time=15.0, output_interval=0.01,
+                         output=["hinge.lag", "hinge.flap", "tip.lag", "root.lag_moment", "rotor.omega"])
+    r = run.result
+    assert r["time"][-1] == pytest.approx(15.0), "the run stopped early"
+    for name in ["hinge.lag", "hinge.flap", "tip.lag", "root.lag_moment"]:
+        assert all_finite(r[name]), name
+    length = rotor_model.start("blade.length")
+    m = rotor_model.start("blade.mass_per_length")
+    arm = rotor_model.start("hub.pitch_link_offset") + rotor_model.start("hub.blade_root_offset")
+    inertia = m * ((arm + length) ** 3 - arm ** 3) / 3
+    quasi_static = inertia * rotor_model.start("rotor.spinup_acceleration") / k
+    peak = float(np.max(np.abs(r["hinge.lag"])))
+    print(f"peak |hinge.lag| {peak:.4f} rad against the quasi-static start {quasi_static:.4f} rad; "
+          f"at 15 s {r['hinge.lag'][-1]:.2e} rad")
+    # The step onset of the Euler moment overshoots the quasi-static angle by at most 2x (undamped limit).
+    assert quasi_static <= peak <= 2.0 * quasi_static
+    assert abs(r["hinge.flap"]).max() == 0.0, "no flap load without gravity and aerodynamics"
+    assert abs(r["hinge.lag"][-1]) < 1e-3 * quasi_static, "the lag angle does not return to zero at 206 rad/s"
