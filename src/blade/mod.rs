@@ -44,6 +44,7 @@ pub mod kinematics;
 pub mod linearize;
 pub mod loads;
 pub mod model;
+pub mod pitch_link;
 pub mod scalar;
 pub mod section;
 #[cfg(test)]
