@@ -18,7 +18,7 @@
 //!   window start and so do the same arithmetic; the best is the least disturbed by other work.
 //!
 //! Each internal step is one `BladeModel::step` call of 1 ms (communication step = solver
-//! step). Wall time and the thread's CPU time (`CLOCK_THREAD_CPUTIME_ID`, on 64-bit Linux) are
+//! step). Wall time and the thread's CPU time (`/proc/thread-self/schedstat`, on Linux) are
 //! both printed, with the machine's load average: on a shared machine the wall figures are
 //! upper bounds and the CPU figures are the closer measure of the work.
 
@@ -48,31 +48,14 @@ fn seconds(segments: usize) -> f64 {
     (segments * SEGMENT) as f64 * H
 }
 
-/// This thread's CPU time so far (`CLOCK_THREAD_CPUTIME_ID`; `/proc/thread-self/schedstat`
-/// would lag by up to a scheduler tick).
-#[cfg(all(target_os = "linux", target_pointer_width = "64"))]
+/// This thread's CPU time so far, from `/proc/thread-self/schedstat` (its first field, ns on
+/// the CPU; Linux). It can lag by up to a scheduler tick (~4 ms), under 0.5% of the 1 s windows
+/// timed here. Read from the file rather than `clock_gettime`, so that the only `unsafe` of the
+/// project stays in the FMI boundary module.
 fn thread_cpu() -> Option<Duration> {
-    #[repr(C)]
-    struct Timespec {
-        tv_sec: i64,
-        tv_nsec: i64,
-    }
-    unsafe extern "C" {
-        fn clock_gettime(clock_id: i32, tp: *mut Timespec) -> i32;
-    }
-    const CLOCK_THREAD_CPUTIME_ID: i32 = 3;
-    let mut ts = Timespec {
-        tv_sec: 0,
-        tv_nsec: 0,
-    };
-    // SAFETY: clock_gettime writes one timespec (64-bit Linux layout) to the pointer given.
-    let rc = unsafe { clock_gettime(CLOCK_THREAD_CPUTIME_ID, &mut ts) };
-    (rc == 0).then(|| Duration::new(ts.tv_sec as u64, ts.tv_nsec as u32))
-}
-
-#[cfg(not(all(target_os = "linux", target_pointer_width = "64")))]
-fn thread_cpu() -> Option<Duration> {
-    None
+    let text = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    let ns: u64 = text.split_whitespace().next()?.parse().ok()?;
+    Some(Duration::from_nanos(ns))
 }
 
 /// Wall and CPU clocks started together.
