@@ -150,3 +150,51 @@ fn check7_hinged_blade_coning_and_flap_damping_in_hover() {
         );
     }
 }
+
+/// The rigid pitch link's pitch-flap coupling `K = -dtheta/dbeta` (tan delta3) adds the
+/// aerodynamic spring `gamma / 8 K` to the hinged blade's flapping (the classical result, e.g.
+/// Johnson, Helicopter Theory, section 5.x): `nu^2 = 1 + gamma K / 8` for a hinge on the shaft,
+/// within 2%. The horn (1 cm) sits 5 mm beyond the flap hinge (the lag hinge, locked), so
+/// K = 0.5 at zero coning; the blade's mass and lift start there, which changes `gamma` only
+/// at order (5 mm / R)^3, and `gamma` is computed for that span.
+#[test]
+fn pitch_flap_coupling_of_the_pitch_link_stiffens_flapping() {
+    let f = 0.005;
+    let mut cfg = rigid_hinged(0.0, true);
+    cfg.length = 1.0 - f;
+    if let Some(h) = cfg.articulated.as_mut() {
+        h.lag_hinge_offset = f;
+        h.pitch_horn_length = 0.01;
+    }
+    let (m, c) = (cfg.section.mass_per_length, cfg.section.chord);
+    let aero = AeroConfig {
+        enabled: true,
+        drag_coefficient: 0.0,
+        tip_loss: false,
+        ..AeroConfig::default()
+    };
+    let (r, inner) = (1.0f64, f);
+    let inertia = m * (r.powi(3) - inner.powi(3)) / 3.0;
+    let gamma = aero.air_density * aero.lift_slope * c * (r.powi(4) - inner.powi(4)) / inertia;
+    let model = BladeModel::with_aero(cfg, aero).unwrap();
+    let link = cfg.articulated.unwrap().pitch_link().unwrap();
+    for theta_c in [0.0, 0.1] {
+        let lin = model.linearize_at(30.0, theta_c).unwrap();
+        let beta0 = lin.equilibrium[lin.element_dofs];
+        let z_s = link.swashplate_height(theta_c);
+        let held = link.solve_pitch(beta0, 0.0, z_s).unwrap();
+        let k = -held.gradient[0];
+        let nu2 =
+            (lowest(&lin.modes(4).unwrap(), ModeKind::Flap).natural_frequency_rad_s / 30.0).powi(2);
+        let expected = 1.0 + gamma * k / 8.0;
+        println!("theta_c {theta_c}: nu^2 {nu2:.6}, 1 + gamma K / 8 = {expected:.6} (K {k:.4})");
+        assert!(
+            ((nu2 - 1.0) / (expected - 1.0) - 1.0).abs() < 0.02,
+            "theta_c {theta_c}: nu^2 {nu2}, expected {expected} (K {k}, gamma {gamma}, coning {beta0})"
+        );
+        // Flapping up pitches the blade down: the held root pitch is below the control pitch.
+        if beta0 > 0.0 {
+            assert!(held.theta < theta_c);
+        }
+    }
+}

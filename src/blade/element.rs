@@ -83,6 +83,9 @@ pub struct Drive {
     pub frame: FrameMotion,
     /// Rotor speed and angular acceleration about the shaft, rad/s and rad/s^2.
     pub rotor: [f64; 2],
+    /// The control pitch (swashplate: collective, cyclic and the root-pitch input), its rate
+    /// and acceleration; `pitch` is the root's, which a rigid pitch link makes differ.
+    pub controls: [f64; 3],
     /// Root pitch theta_root, its rate and acceleration (rad, rad/s, rad/s^2): the rigid
     /// pitch link's input plus the swashplate controls.
     pub pitch: [f64; 3],
@@ -97,6 +100,7 @@ impl Default for Drive {
         Self {
             frame: FrameMotion::default(),
             rotor: [0.0; 2],
+            controls: [0.0; 3],
             pitch: [0.0; 3],
             downwash: 0.0,
             up: [0.0, 0.0, 1.0],

@@ -21,6 +21,7 @@
 //!
 //! [`seed_t6`]: super::kinematics::seed_t6
 
+use super::pitch_link::{HornSide, PitchLinkGeometry};
 use super::scalar::{Real, V3};
 use serde::{Deserialize, Serialize};
 
@@ -46,6 +47,9 @@ pub struct ArticulatedHub {
     pub lag_hinge_offset: f64,
     /// L, from the lag hinge to the pitch bearing and horn (`hub.pitch_link_offset`).
     pub pitch_link_offset: f64,
+    /// d, the pitch horn (`hub.pitch_horn_length`), toward the leading edge; the rigid pitch
+    /// link at its tip holds the root pitch (0: no link, the root pitch is the controls').
+    pub pitch_horn_length: f64,
     pub flap: Hinge,
     pub lag: Hinge,
 }
@@ -60,6 +64,17 @@ impl ArticulatedHub {
         }
     }
 
+    /// The rigid pitch link's geometry (None without a horn).
+    pub fn pitch_link(&self) -> Option<PitchLinkGeometry> {
+        (self.pitch_horn_length > 0.0).then_some(PitchLinkGeometry {
+            flap_hinge_offset: self.flap_hinge_offset,
+            lag_hinge_offset: self.lag_hinge_offset,
+            pitch_link_offset: self.pitch_link_offset,
+            horn_length: self.pitch_horn_length,
+            horn_side: HornSide::LeadingEdge,
+        })
+    }
+
     /// Checks the values; errors name the FMU variable.
     pub fn validate(&self, length: f64) -> Result<(), super::BladeError> {
         let bad =
@@ -72,6 +87,7 @@ impl ArticulatedHub {
             ("hub.flap_hinge_offset", self.flap_hinge_offset),
             ("hub.lag_hinge_offset", self.lag_hinge_offset),
             ("hub.pitch_link_offset", self.pitch_link_offset),
+            ("hub.pitch_horn_length", self.pitch_horn_length),
         ] {
             if !(v.is_finite() && v >= 0.0 && v <= length) {
                 return Err(bad(name, v, format!("in [0, {length}] m (blade.length)")));

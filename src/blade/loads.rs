@@ -22,6 +22,7 @@ use super::aero::{AeroOutputs, SectionAero, section_loads};
 use super::element::{Drive, Frame, PHI, PointState, U, V, W, interp, point_state};
 use super::hermite::gauss_unit;
 use super::model::{BladeModel, DOF_PER_NODE};
+use super::pitch_link::Coordinate;
 
 /// Output stations at x/R = (k - 1)/10, k = 1..11.
 pub const STATION_COUNT: usize = 11;
@@ -97,6 +98,20 @@ pub struct HingeOutputs {
     pub lag_moment: f64,
 }
 
+/// The root pitch and the rigid pitch link of the articulated hub.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PitchLinkOutputs {
+    /// Root pitch theta (controls, plus the link's couplings), rad.
+    pub root_pitch: f64,
+    /// Height of the pitch horn's tip above its place at zero hinge angles and zero pitch
+    /// (hub Z, m), and its rate (m/s): the device's input `w_bl` (0 without a link).
+    pub horn_displacement: f64,
+    pub horn_velocity: f64,
+    /// Force of the link on the swashplate, positive up (hub +Z), N (0 without a link): the
+    /// link holds the loads' moment about the pitch axis.
+    pub force: f64,
+}
+
 /// All outputs at the state's time.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct BladeOutputs {
@@ -112,6 +127,7 @@ pub struct BladeOutputs {
     pub stations: [Station; STATION_COUNT],
     pub energy: Energies,
     pub hinge: HingeOutputs,
+    pub pitch_link: PitchLinkOutputs,
     /// Rotor thrust, torque, power, coefficients, inflow and sectional airloads (zero when
     /// the aerodynamics is off).
     pub aero: AeroOutputs,
@@ -352,6 +368,37 @@ impl BladeModel {
     }
 
     /// All outputs at the state's time, with the inputs of the last step.
+    /// The root pitch, the horn tip's motion and the link force; `root_torque` is the loads'
+    /// moment about the root's x axis (the pitch axis).
+    fn pitch_link_outputs(&self, drive: &Drive, root_torque: f64) -> PitchLinkOutputs {
+        let mut out = PitchLinkOutputs {
+            root_pitch: drive.pitch[0],
+            ..Default::default()
+        };
+        let Some(link) = &self.structure.link else {
+            return out;
+        };
+        let i = self.structure.element_dofs;
+        let (q, qd, qdd) = (&self.state.q, &self.state.qd, &self.state.qdd);
+        let c = |k: usize| Coordinate::new(q[i + k], qd[i + k], qdd[i + k]);
+        let [t, td, tdd] = drive.pitch;
+        let horn = link.horn_point_motion(c(0), c(1), Coordinate::new(t, td, tdd));
+        out.horn_displacement = horn.position.z;
+        out.horn_velocity = horn.velocity.z;
+        // The horn tip relative to the root, in the root's axes (the bearing is P inboard): the
+        // link's force F along the shaft (up) has the moment F (r x up)_x about the pitch axis,
+        // which holds the loads' -root_torque; the swashplate takes -F.
+        let sd = link.horn_length * link.horn_side.sign();
+        let (st, ct) = t.sin_cos();
+        let r = [-self.config.root_offset, sd * ct, sd * st];
+        let up = drive.up;
+        let arm = r[1] * up[2] - r[2] * up[1];
+        if arm != 0.0 {
+            out.force = root_torque / arm;
+        }
+        out
+    }
+
     pub fn outputs(&self) -> BladeOutputs {
         let drive = self.drive_now(&self.inputs);
         let r = self.structure.length;
@@ -408,6 +455,7 @@ impl BladeModel {
                 )
             }
         };
+        let pitch_link = self.pitch_link_outputs(&drive, root.torque);
         let dxf = cross(d, f);
         let mh = [mroot[0] + dxf[0], mroot[1] + dxf[1], mroot[2] + dxf[2]];
         let (sp, cp) = self.state.azimuth.sin_cos();
@@ -428,6 +476,7 @@ impl BladeModel {
             stations,
             energy: self.energies(),
             hinge: self.hinge_outputs(),
+            pitch_link,
             aero: self.aero_outputs(),
         }
     }

@@ -42,12 +42,15 @@ use super::hermite::Element;
 use super::hub::{ArticulatedHub, HingeAxis, HubGeometry, blade_frame};
 use super::kinematics::{FrameMotion, RigidMotion, RotorSpeed};
 use super::loads::STATION_COUNT;
+use super::pitch_link::{Coordinate, PitchLinkGeometry};
 use super::scalar::{Dual, Over, Real};
 use super::section::SectionProperties;
 use serde::{Deserialize, Serialize};
 
 /// Unknowns per node: `[u, u', v, v', w, w', phi, phi']`.
 pub const DOF_PER_NODE: usize = 8;
+/// The row of the root's elastic twist (fixed: the root pitch carries the pitch).
+const ROOT_TWIST_ROW: usize = 6;
 /// Element count used when none is given (from the convergence study in the tests).
 pub const DEFAULT_ELEMENTS: usize = 10;
 /// How many times a failing substep may be halved before the failure is reported.
@@ -303,8 +306,13 @@ pub struct BladeState {
     pub inflow: f64,
 }
 
-/// A drive's frame motion (15), rotor speed and acceleration (2) and up direction (3).
-const FRAME_LEN: usize = 20;
+/// The gradient and Hessian of the root pitch a rigid pitch link holds in the hinge angles
+/// (flap, lag).
+type LinkSlopes = ([f64; 2], [[f64; 2]; 2]);
+
+/// A drive's frame motion (15), rotor speed and acceleration (2), up direction (3) and
+/// control pitch (3).
+const FRAME_LEN: usize = 23;
 
 fn frame_to(d: &Drive, out: &mut Vec<f64>) {
     let f = &d.frame;
@@ -315,6 +323,7 @@ fn frame_to(d: &Drive, out: &mut Vec<f64>) {
     out.extend_from_slice(&f.gravity);
     out.extend_from_slice(&d.rotor);
     out.extend_from_slice(&d.up);
+    out.extend_from_slice(&d.controls);
 }
 
 /// The drive of [`frame_to`]'s values, the pitch and the downwash.
@@ -329,6 +338,7 @@ fn drive_from(s: &[f64], pitch: [f64; 3], downwash: f64) -> Drive {
             gravity: a(12),
         },
         rotor: [s[15], s[16]],
+        controls: a(20),
         pitch,
         downwash,
         up: a(17),
@@ -352,7 +362,7 @@ impl BladeState {
     }
 
     /// Flat layout: `[n, t, psi, eta, theta, has_anchor, q, q', q'', a,
-    /// (dt, frame(20), pitch(3), downwash, q, q', q'') if has_anchor, inflow]`.
+    /// (dt, frame(23), pitch(3), downwash, q, q', q'') if has_anchor, inflow]`.
     pub fn to_vec(&self) -> Vec<f64> {
         let n = self.q.len();
         let mut v = Vec::with_capacity(7 + 7 * n + 20);
@@ -445,6 +455,8 @@ pub struct Structure {
     pub hinge_dofs: usize,
     /// The articulated hub and its chain's geometry (None: hingeless).
     pub hub: Option<(ArticulatedHub, HubGeometry)>,
+    /// The rigid pitch link of the articulated hub (None: the root pitch is the controls').
+    pub link: Option<PitchLinkGeometry>,
     pub fixed: Vec<bool>,
     pub length: f64,
     /// Radial distance of the root from the shaft at zero hinge angles, m.
@@ -529,6 +541,7 @@ impl Structure {
             ndof,
             element_dofs,
             hinge_dofs,
+            link: hub.and_then(|(h, _)| h.pitch_link()),
             hub,
             fixed,
             length: config.length,
@@ -642,6 +655,7 @@ impl Structure {
                 -self.gravity,
             ]),
             rotor: [omega, omega_dot],
+            controls: pitch,
             pitch,
             downwash: 0.0,
             up: [0.0, 0.0, 1.0],
@@ -682,6 +696,73 @@ impl Structure {
             gravity: arr(b.up.scale(-self.gravity)),
         };
         drive.up = arr(b.up);
+        if self.link.is_some() {
+            let (pitch, _) = self.link_pitch(
+                drive.controls,
+                self.hinge_of(q, qd, qdd, 0),
+                self.hinge_of(q, qd, qdd, 1),
+            );
+            drive.pitch = pitch;
+        }
+    }
+
+    /// The root pitch (angle, rate, acceleration) the rigid pitch link holds at the hinge
+    /// motion `beta`, `zeta` for the control pitch `controls` (the swashplate height that gives
+    /// it at zero hinge angles), in the unknowns' scalar, and its gradient and Hessian in the
+    /// hinge angles. The values are exact; the dual parts carry the first derivatives of the
+    /// angle and rate and of the acceleration with respect to the hinge accelerations and rates
+    /// (its second-order dependence on the angles through the rates, a third derivative, is
+    /// left out: it vanishes at rest and only slows Newton a little). NaN when the link
+    /// cannot hold the pitch (beyond the horn's reach), which fails the step.
+    fn link_pitch<F: Real>(
+        &self,
+        controls: [f64; 3],
+        beta: [F; 3],
+        zeta: [F; 3],
+    ) -> ([F; 3], LinkSlopes) {
+        let link = self.link.as_ref().expect("a pitch link");
+        let sd = link.horn_length * link.horn_side.sign();
+        let [tc, tcd, tcdd] = controls;
+        let (s, c) = tc.sin_cos();
+        let swash = Coordinate::new(
+            link.swashplate_height(tc),
+            sd * c * tcd,
+            sd * (c * tcdd - s * tcd * tcd),
+        );
+        let v = |a: [F; 3]| [a[0].value(), a[1].value(), a[2].value()];
+        let (b, z) = (v(beta), v(zeta));
+        let Ok(sol) = link.solve_pitch(b[0], z[0], swash.value) else {
+            return ([F::cst(f64::NAN); 3], ([f64::NAN; 2], [[f64::NAN; 2]; 2]));
+        };
+        let g = sol.gradient;
+        let xd = nalgebra::Vector3::new(b[1], z[1], swash.rate);
+        let xdd = nalgebra::Vector3::new(b[2], z[2], swash.acceleration);
+        let hxd = sol.hessian * xd;
+        let theta = sol.theta;
+        let theta_d = g.dot(&xd);
+        let theta_dd = g.dot(&xdd) + xd.dot(&hxd);
+        let d = |a: [F; 3], k: usize, v0: f64| a[k] - v0;
+        let pitch = [
+            d(beta, 0, b[0]) * g[0] + d(zeta, 0, z[0]) * g[1] + theta,
+            d(beta, 1, b[1]) * g[0]
+                + d(zeta, 1, z[1]) * g[1]
+                + d(beta, 0, b[0]) * hxd[0]
+                + d(zeta, 0, z[0]) * hxd[1]
+                + theta_d,
+            d(beta, 2, b[2]) * g[0]
+                + d(zeta, 2, z[2]) * g[1]
+                + d(beta, 1, b[1]) * (2.0 * hxd[0])
+                + d(zeta, 1, z[1]) * (2.0 * hxd[1])
+                + theta_dd,
+        ];
+        let h = sol.hessian;
+        (
+            pitch,
+            (
+                [g[0], g[1]],
+                [[h[(0, 0)], h[(0, 1)]], [h[(1, 0)], h[(1, 1)]]],
+            ),
+        )
     }
 
     /// The frame the elements see: the drive's (hingeless hub), or the articulated hub's at
@@ -691,13 +772,18 @@ impl Structure {
             return Frame::of(drive);
         };
         let b = blade_frame(geometry, drive.rotor[0], drive.rotor[1], beta, zeta);
+        let pitch = if self.link.is_some() {
+            self.link_pitch(drive.controls, beta, zeta).0
+        } else {
+            drive.pitch.map(F::cst)
+        };
         Frame {
             omega: b.omega,
             alpha: b.alpha,
             velocity: b.velocity,
             // Minus gravity, which is -g along the shaft.
             acceleration: b.acceleration.plus(b.up.scale(self.gravity)),
-            pitch: drive.pitch.map(F::cst),
+            pitch,
             downwash: b.up.scale(drive.downwash),
             hinges: Some(b.hinges),
         }
@@ -782,9 +868,18 @@ impl Structure {
             }
         }
         if self.hub.is_some() {
+            // The link's reaction: a hinge rotation turns the blade in pitch by dtheta/dangle,
+            // against the loads' moment about the pitch axis, which the root twist's row holds.
+            let gradient = if self.link.is_some() {
+                self.link_pitch(drive.controls, beta, zeta).1.0
+            } else {
+                [0.0; 2]
+            };
+            let root_torque = out[ROOT_TWIST_ROW];
             for (k, angle) in [beta, zeta].iter().enumerate() {
                 let (ks, cs) = self.hinge_spring(k);
-                out[self.element_dofs + k] = hinge[k] + ks * angle[0] + cs * angle[1];
+                out[self.element_dofs + k] =
+                    hinge[k] + ks * angle[0] + cs * angle[1] + gradient[k] * root_torque;
             }
         }
     }
@@ -815,7 +910,34 @@ impl Structure {
             ]
         };
         let frame = self.frame(drive, seed(0), seed(1));
-        self.assemble_jacobian::<18, Dual<18>>(&frame, drive, q, qd, qdd, coef, &mut sink);
+        let root_torque =
+            self.assemble_jacobian::<18, Dual<18>>(&frame, drive, q, qd, qdd, coef, &mut sink);
+        if self.link.is_some() {
+            // d/dx (theta_k root_torque) = theta_k d(root_torque) + root_torque theta_kl.
+            let (g, h) = self
+                .link_pitch(
+                    drive.controls,
+                    self.hinge_of(q, qd, qdd, 0),
+                    self.hinge_of(q, qd, qdd, 1),
+                )
+                .1;
+            for k in 0..2 {
+                let i = self.element_dofs + k;
+                for (j, d) in root_torque.d.iter().enumerate() {
+                    if *d != 0.0 {
+                        let col = if j < 16 {
+                            j
+                        } else {
+                            self.element_dofs + j - 16
+                        };
+                        sink(i, col, g[k] * d);
+                    }
+                }
+                for l in 0..2 {
+                    sink(i, self.element_dofs + l, coef[0] * root_torque.v * h[k][l]);
+                }
+            }
+        }
         for k in 0..2 {
             let (ks, cs) = self.hinge_spring(k);
             let i = self.element_dofs + k;
@@ -835,7 +957,8 @@ impl Structure {
         qdd: &[f64],
         coef: [f64; 3],
         sink: &mut impl FnMut(usize, usize, f64),
-    ) where
+    ) -> Dual<N>
+    where
         Dual<N>: Over<F>,
     {
         let lambda = self.aero.map_or(0.0, |p| p.inflow_ratio(drive));
@@ -849,6 +972,7 @@ impl Structure {
         let zero = Dual::<N>::cst(0.0);
         let mut out = [zero; 16];
         let mut hinge = [zero; 2];
+        let mut root_torque = zero;
         for (e, el) in self.elements.iter().enumerate() {
             let o = DOF_PER_NODE * e;
             let qe: [Dual<N>; 16] = std::array::from_fn(|j| Dual::seeded(q[o + j], j, coef[0]));
@@ -869,6 +993,9 @@ impl Structure {
                     &mut hinge,
                 );
             }
+            if e == 0 {
+                root_torque = out[ROOT_TWIST_ROW];
+            }
             for (i, r) in out.iter().enumerate() {
                 for (j, d) in r.d.iter().enumerate() {
                     if *d != 0.0 {
@@ -887,6 +1014,7 @@ impl Structure {
             }
         }
         let _ = hinge;
+        root_torque
     }
 
     /// Generalized external forces of the loads.

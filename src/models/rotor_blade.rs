@@ -51,6 +51,9 @@ pub const HUB_TYPE: EnumType = EnumType {
 const DEFAULT_FLAP_HINGE_OFFSET: f64 = 0.05;
 const DEFAULT_LAG_HINGE_OFFSET: f64 = 0.02;
 const DEFAULT_PITCH_LINK_OFFSET: f64 = 0.03;
+/// A 10 cm horn toward the leading edge: with the lag hinge and bearing 5 cm beyond the flap
+/// hinge, a pitch-flap coupling tan delta3 = (F + L) / d = 0.5 (delta3 = 26.6 deg).
+const DEFAULT_PITCH_HORN_LENGTH: f64 = 0.1;
 
 /// `initial.state`.
 pub const INITIAL_STATE: EnumType = EnumType {
@@ -114,6 +117,7 @@ pub struct Refs {
     flap_hinge_offset: u32,
     lag_hinge_offset: u32,
     pitch_link_offset: u32,
+    pitch_horn_length: u32,
     flap_hinge_stiffness: u32,
     flap_hinge_damping: u32,
     lag_hinge_stiffness: u32,
@@ -367,6 +371,11 @@ pub fn table() -> (Vec<Variable>, Refs) {
         "hub.pitch_link_offset",
         DEFAULT_PITCH_LINK_OFFSET,
         "L: distance of the pitch bearing and pitch horn outboard of the lag hinge (articulated hub)",
+    ));
+    r.pitch_horn_length = b.add(hub_len(
+        "hub.pitch_horn_length",
+        DEFAULT_PITCH_HORN_LENGTH,
+        "d: pitch horn toward the leading edge at the pitch bearing; the rigid pitch link at its tip holds the root pitch (articulated hub; 0: no link, the root pitch is the controls')",
     ));
     let hinge_param = |name: &str, unit: &'static str, desc: &str| {
         real_param(name, unit, 0.0, pos, desc).range(pos, Some(1e9))
@@ -659,7 +668,7 @@ pub fn table() -> (Vec<Variable>, Refs) {
         ];
     }
 
-    let scalars: [(&str, &'static str, &str, ScalarOutput); 33] = [
+    let scalars: [(&str, &'static str, &str, ScalarOutput); 37] = [
         ("rotor.omega", "rad/s", "Rotor speed Omega", |o| o.omega),
         (
             "rotor.azimuth",
@@ -778,6 +787,30 @@ pub fn table() -> (Vec<Variable>, Refs) {
             "N.m",
             "Moment of the lag hinge's spring and lag damper",
             |o| o.hinge.lag_moment,
+        ),
+        (
+            "root.pitch",
+            "rad",
+            "Root pitch theta: the controls, plus the pitch link's pitch-flap and pitch-lag couplings (articulated hub)",
+            |o| o.pitch_link.root_pitch,
+        ),
+        (
+            "pitch_horn.displacement",
+            "m",
+            "Height of the pitch horn's tip (the link's attachment, w_bl) above its place at zero hinge angles and pitch, hub Z (articulated hub with a pitch link; 0 otherwise)",
+            |o| o.pitch_link.horn_displacement,
+        ),
+        (
+            "pitch_horn.velocity",
+            "m/s",
+            "Rate of pitch_horn.displacement",
+            |o| o.pitch_link.horn_velocity,
+        ),
+        (
+            "pitch_link.force",
+            "N",
+            "Force of the pitch link on the swashplate, positive up (hub +Z): it holds the blade's moment about the pitch axis (articulated hub with a pitch link; 0 otherwise)",
+            |o| o.pitch_link.force,
         ),
         (
             "energy.kinetic",
@@ -974,6 +1007,7 @@ fn config(values: &Values, r: &Refs) -> BladeConfig {
             flap_hinge_offset: v(r.flap_hinge_offset),
             lag_hinge_offset: v(r.lag_hinge_offset),
             pitch_link_offset: v(r.pitch_link_offset),
+            pitch_horn_length: v(r.pitch_horn_length),
             flap: Hinge {
                 stiffness: v(r.flap_hinge_stiffness),
                 damping: v(r.flap_hinge_damping),
