@@ -1,7 +1,8 @@
 # RotorBlade: build the FMUs, run the demo, run every test.
 #
 #   make fmu     build dist/*.fmu (the Rust library, then the packaging tool)
-#   make demo    build, then run the device sweep and the seed's case through fmpy (CSV and PNG under results/)
+#   make demo    build, then run the device sweep and the seed's case (hingeless and articulated) through
+#                fmpy (CSV and PNG under results/)
 #   make test    build, then rustfmt check, clippy, cargo tests and the Python tests (fmpy, libcosim)
 #   make bench   cargo benchmarks
 #   make descriptions  regenerate the checked-in modelDescription/*.xml from the variable tables
@@ -37,6 +38,7 @@ descriptions:
 demo: venv fmu
 	$(PY) examples/impedance_device_demo.py
 	$(PY) examples/seed_case.py
+	$(PY) examples/articulated_case.py
 	mkdir -p results
 	cargo run --release --example campbell -- results/campbell.csv
 	$(PY) examples/campbell_plot.py results/campbell.csv
