@@ -43,7 +43,6 @@ Examples:
 
 from __future__ import annotations
 
-import argparse
 import csv
 import math
 import shutil
@@ -57,10 +56,12 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from fmpy import extract, read_model_description  # noqa: E402
+from fmpy import extract  # noqa: E402
 from fmpy.fmi1 import FMICallException  # noqa: E402
 from fmpy.fmi2 import FMU2Slave  # noqa: E402
 from matplotlib.collections import LineCollection  # noqa: E402
+
+from fmu_case import TIP_ROOT_HUB, Model, load_model, parse_sets, set_start_values, start_up_parser  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 COLLECTIVE = 0.1  # rad, as examples/seed_case.py
@@ -77,22 +78,7 @@ SERIES = [
     "hinge.lag_rate",
     "hinge.flap_moment",
     "hinge.lag_moment",
-    "tip.lag",
-    "tip.flap",
-    "tip.twist",
-    "tip.axial",
-    "root.tension",
-    "root.lag_shear",
-    "root.flap_shear",
-    "root.torque",
-    "root.lag_moment",
-    "root.flap_moment",
-    "hub.force_x",
-    "hub.force_y",
-    "hub.force_z",
-    "hub.moment_x",
-    "hub.moment_y",
-    "hub.moment_z",
+    *TIP_ROOT_HUB,
 ]
 AERO_SERIES = ["aero.thrust", "aero.torque", "aero.power", "aero.CT", "aero.CQ", "aero.inflow_ratio"]
 # The rigid pitch link: the root pitch it holds, the horn tip's height and rate (w_bl, the device's input) and the
@@ -102,60 +88,6 @@ PITCH_LINK_SERIES = ["root.pitch", "pitch_horn.displacement", "pitch_horn.veloci
 
 class FmuError(Exception):
     """An FMI call refused: the FMU's own message has been printed just before (fmpy's logger)."""
-
-
-class Model:
-    """The FMU's model description, by variable name."""
-
-    def __init__(self, fmu_path: Path):
-        self.md = read_model_description(str(fmu_path))
-        self.vars = {v.name: v for v in self.md.modelVariables}
-
-    def vr(self, name: str) -> int:
-        return self.vars[name].valueReference
-
-    def enum_items(self, name: str) -> dict[str, int]:
-        return {it.name: int(it.value) for it in self.vars[name].declaredType.items}
-
-    def start(self, name: str):
-        v = self.vars[name]
-        if v.type == "Real":
-            return float(v.start)
-        if v.type in ("Integer", "Enumeration"):
-            return int(v.start)
-        if v.type == "Boolean":
-            return v.start in ("true", "1")
-        return v.start
-
-    def parse(self, name: str, text: str):
-        """A --set value: a number, true/false, or an enumeration item by name."""
-        v, text = self.vars[name], text.strip()
-        if v.type == "Real":
-            return float(text)
-        if v.type == "Enumeration" and not text.lstrip("-").isdigit():
-            items = self.enum_items(name)
-            if text not in items:
-                raise ValueError(f"{name} takes one of {sorted(items)}")
-            return items[text]
-        if v.type in ("Integer", "Enumeration"):
-            return int(text)
-        if v.type == "Boolean":
-            return text.lower() in ("1", "true", "yes", "on")
-        return text
-
-
-def parse_sets(items: list[str], model: Model) -> dict:
-    values = {}
-    for item in items:
-        name, sep, text = item.partition("=")
-        name = name.strip()
-        if not sep or name not in model.vars:
-            sys.exit(f"--set {item!r}: expected NAME=VALUE with NAME a variable of the FMU")
-        try:
-            values[name] = model.parse(name, text)
-        except ValueError as e:
-            sys.exit(f"--set {item!r}: {e}")
-    return values
 
 
 def run(fmu_path: Path, model: Model, start_values: dict, names: list[str], stop: float, h: float, every: int):
@@ -180,16 +112,7 @@ def run(fmu_path: Path, model: Model, start_values: dict, names: list[str], stop
     try:
         try:
             fmu.setupExperiment(startTime=0.0, stopTime=stop)
-            for name, value in start_values.items():
-                v = model.vars[name]
-                if v.type == "Real":
-                    fmu.setReal([v.valueReference], [value])
-                elif v.type in ("Integer", "Enumeration"):
-                    fmu.setInteger([v.valueReference], [value])
-                elif v.type == "Boolean":
-                    fmu.setBoolean([v.valueReference], [value])
-                else:
-                    fmu.setString([v.valueReference], [value])
+            set_start_values(fmu, model, start_values)
             fmu.enterInitializationMode()
             fmu.exitInitializationMode()
         except FMICallException as e:
@@ -432,25 +355,9 @@ def quasi_static_lag_angle(value, model: Model, omega: np.ndarray) -> np.ndarray
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0],
-                                     formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__)
-    parser.add_argument("--fmu", type=Path, default=ROOT / "dist" / "RotorBlade.fmu")
-    parser.add_argument("--output-dir", type=Path, default=ROOT / "results")
-    parser.add_argument("--stop-time", type=float, default=15.0, help="s (seed: 15)")
-    parser.add_argument("--step", type=float, default=1e-3, help="communication step, s")
-    parser.add_argument("--output-interval", type=float, default=1e-3, help="samples kept, s")
-    parser.add_argument("--no-aero", action="store_true",
-                        help="the structural-only case: aero.enabled = false (default: hover aerodynamics)")
-    parser.add_argument("--collective", type=float, default=None,
-                        help=f"collective pitch control.collective, rad (default {COLLECTIVE} with the "
-                             "aerodynamics, 0 without)")
-    parser.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
-                        help="a start value (repeatable, wins over the case's), e.g. hub.lag_damper=20")
+    parser = start_up_parser(__doc__, ROOT, COLLECTIVE, "hub.lag_damper=20")
     args = parser.parse_args(argv)
-
-    if not args.fmu.is_file():
-        sys.exit(f"{args.fmu} is missing: build it with `make fmu`")
-    model = Model(args.fmu)
+    model = load_model(args.fmu)
     hub_types = model.enum_items("hub.type") if "hub.type" in model.vars else {}
     if "articulated" not in hub_types:
         sys.exit(f"{args.fmu} has no articulated hub (hub.type items: {sorted(hub_types)})")

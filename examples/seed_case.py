@@ -34,7 +34,6 @@ Examples:
 
 from __future__ import annotations
 
-import argparse
 import csv
 import math
 import shutil
@@ -48,7 +47,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from fmpy import extract, read_model_description  # noqa: E402
+from fmpy import extract  # noqa: E402
 from fmpy.fmi1 import FMICallException  # noqa: E402
 from fmpy import calloc, free  # noqa: E402
 from fmpy.fmi2 import (  # noqa: E402
@@ -59,27 +58,14 @@ from fmpy.fmi2 import (  # noqa: E402
     fmi2CallbackLoggerTYPE,
 )
 
+from fmu_case import TIP_ROOT_HUB, Model, load_model, parse_sets, set_start_values, start_up_parser  # noqa: E402
+
 ROOT = Path(__file__).resolve().parents[1]
 N_STATIONS = 11  # x/R = (k - 1) / 10, k = 1..11
 TIME_SERIES = [
     "rotor.omega",
     "rotor.azimuth",
-    "tip.lag",
-    "tip.flap",
-    "tip.twist",
-    "tip.axial",
-    "root.tension",
-    "root.lag_shear",
-    "root.flap_shear",
-    "root.torque",
-    "root.lag_moment",
-    "root.flap_moment",
-    "hub.force_x",
-    "hub.force_y",
-    "hub.force_z",
-    "hub.moment_x",
-    "hub.moment_y",
-    "hub.moment_z",
+    *TIP_ROOT_HUB,
     "energy.kinetic",
     "energy.strain",
     "energy.rotating_frame",
@@ -113,43 +99,6 @@ SEED_COLLECTIVE = 0.1  # rad: the seed prints none; a moderate hover collective 
 
 def station_names(quantity: str) -> list[str]:
     return [f"station[{k}].{quantity}" for k in range(1, N_STATIONS + 1)]
-
-
-class Model:
-    def __init__(self, fmu_path: Path):
-        self.md = read_model_description(str(fmu_path))
-        self.vars = {v.name: v for v in self.md.modelVariables}
-
-    def vr(self, name: str) -> int:
-        return self.vars[name].valueReference
-
-    def start(self, name: str) -> float:
-        return float(self.vars[name].start)
-
-
-def parse_sets(items: list[str], model: Model) -> dict:
-    values = {}
-    for item in items:
-        name, sep, text = item.partition("=")
-        name = name.strip()
-        if not sep or name not in model.vars:
-            sys.exit(f"--set {item!r}: expected NAME=VALUE with NAME a variable of the FMU")
-        v = model.vars[name]
-        if v.type == "Real":
-            values[name] = float(text)
-        elif v.type in ("Integer", "Enumeration"):
-            if v.type == "Enumeration" and not text.strip().lstrip("-").isdigit():
-                items_ = {it.name: int(it.value) for it in v.declaredType.items}
-                if text.strip() not in items_:
-                    sys.exit(f"--set {item!r}: {name} takes one of {sorted(items_)}")
-                values[name] = items_[text.strip()]
-            else:
-                values[name] = int(text)
-        elif v.type == "Boolean":
-            values[name] = text.strip().lower() in ("1", "true", "yes", "on")
-        else:
-            values[name] = text
-    return values
 
 
 STATUS = ["OK", "Warning", "Discard", "Error", "Fatal", "Pending"]
@@ -190,16 +139,7 @@ def run(fmu_path: Path, model: Model, start_values: dict, stop: float, h: float,
         callbacks = make_callbacks()  # kept alive while the instance lives
         fmu.instantiate(callbacks=callbacks, loggingOn=False)
         fmu.setupExperiment(startTime=0.0, stopTime=stop)
-        for name, value in start_values.items():
-            v = model.vars[name]
-            if v.type == "Real":
-                fmu.setReal([v.valueReference], [value])
-            elif v.type in ("Integer", "Enumeration"):
-                fmu.setInteger([v.valueReference], [value])
-            elif v.type == "Boolean":
-                fmu.setBoolean([v.valueReference], [value])
-            else:
-                fmu.setString([v.valueReference], [value])
+        set_start_values(fmu, model, start_values)
         fmu.enterInitializationMode()
         fmu.exitInitializationMode()
         # The FMU's own linearization at modes.rotor_speed (default: the final speed).
@@ -457,26 +397,10 @@ def trajectory_figure(path: Path, series: dict, caption: str, spinup_end: float,
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0],
-                                     formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__)
-    parser.add_argument("--fmu", type=Path, default=ROOT / "dist" / "RotorBlade.fmu")
-    parser.add_argument("--output-dir", type=Path, default=ROOT / "results")
-    parser.add_argument("--stop-time", type=float, default=15.0, help="s (seed: 15)")
-    parser.add_argument("--step", type=float, default=1e-3, help="communication step, s (seed dt: 1 ms)")
-    parser.add_argument("--output-interval", type=float, default=1e-3, help="tip/root samples, s")
+    parser = start_up_parser(__doc__, ROOT, SEED_COLLECTIVE, "blade.elements=40")
     parser.add_argument("--station-interval", type=float, default=1e-2, help="station samples, s")
-    parser.add_argument("--no-aero", action="store_true",
-                        help="the structural-only case: aero.enabled = false (default: hover aerodynamics)")
-    parser.add_argument("--collective", type=float, default=None,
-                        help=f"collective pitch control.collective, rad (default {SEED_COLLECTIVE} with the "
-                             "aerodynamics, 0 without)")
-    parser.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
-                        help="a start value (repeatable, wins over the case's), e.g. blade.elements=40")
     args = parser.parse_args(argv)
-
-    if not args.fmu.is_file():
-        sys.exit(f"{args.fmu} is missing: build it with `make fmu`")
-    model = Model(args.fmu)
+    model = load_model(args.fmu)
     user_values = parse_sets(args.set, model)
     if args.no_aero:
         case_values = {"aero.enabled": False}
@@ -493,11 +417,7 @@ def main(argv=None) -> int:
         sys.exit("--output-interval and --station-interval must be whole multiples of --step")
 
     def value(name):
-        if name in start_values:
-            return start_values[name]
-        if model.vars[name].type == "Boolean":
-            return model.vars[name].start in ("true", "1")
-        return model.start(name)
+        return start_values[name] if name in start_values else model.start(name)
 
     aero = bool(value("aero.enabled"))
     if aero:
