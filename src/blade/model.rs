@@ -17,10 +17,12 @@
 //! matrix `S = K + (gamma'/beta') C + M / beta'` from exact element Jacobians (dual numbers),
 //! factored by the banded LU and kept over iterations and steps while it converges well. It
 //! is refreshed when the rotor speed has moved the centrifugal and gyroscopic terms by more
-//! than `solver.tangent_refresh`, when the step size changes, or when the previous step
-//! converged slowly (and within a step when the contraction is poor). The convergence test is
-//! Hairer & Wanner's (rate-based), on the error of the inertial loads `|M_ii dq''_i|`
-//! (the quantities the equilibrium loads are recovered from) measured against
+//! than `solver.tangent_refresh` of the matrix (bounded element by element, mass and bending
+//! together, so the bound does not grow with the element count), when the step size changes,
+//! or when the previous step contracted by more than [`REBUILD_CONTRACTION`] (and within a
+//! step when the contraction is poor). The convergence test is Hairer & Wanner's
+//! (rate-based), on the loads each correction removes, `|S_ii dq_i|` (inertial and elastic),
+//! measured against
 //! `newton_tolerance` times the blade's weight `m R g` (times R or R^2 for moment-like rows).
 //! A failing substep is halved (a few times) before a failure is reported. The state remembers
 //! which state the iteration matrix was built from (the *anchor*), so a restored state
@@ -53,6 +55,14 @@ pub const DOF_PER_NODE: usize = 8;
 const ROOT_TWIST_ROW: usize = 6;
 /// Element count used when none is given (from the convergence study in the tests).
 pub const DEFAULT_ELEMENTS: usize = 10;
+/// The previous step's Newton contraction above which the next step rebuilds the iteration
+/// matrix. A fresh matrix contracts by about 1e-3 per iteration in the seed case, and the first
+/// correction is some 1e5 times the tolerance (the predictor misses the stiff axial and
+/// bending terms), so a contraction of 0.01 already costs a third iteration in most steps,
+/// while a rebuild costs a few iterations at 10 elements and some 30 at 200. Measured in the
+/// seed case's bench with the element-wise drift bound: 0.3 gave 2.5 to 4.2 Newton iterations
+/// a step (10 to 200 elements), 0.01 gives 2.0 to 2.9 up to 100 elements and 3.9 at 200.
+const REBUILD_CONTRACTION: f64 = 0.01;
 /// How many times a failing substep may be halved before the failure is reported.
 const MAX_SPLITS: usize = 5;
 /// Relative difference of step lengths below which the iteration matrix is reused.
@@ -1756,8 +1766,17 @@ impl BladeModel {
         Ok(())
     }
 
-    /// The change of the iteration matrix's rotor-speed terms relative to its mass term
-    /// (gyroscopic ~ h dOmega, centrifugal tension ~ (h N)^2 d(Omega^2) / 8).
+    /// The change of the iteration matrix's rotor-speed terms relative to the matrix: the
+    /// gyroscopic terms `~ h dOmega`, and the centrifugal tension's, bounded element by element.
+    ///
+    /// An element of length `l` gets from a tension change `dT = m d(Omega^2) R_tip^2 / 2` (the
+    /// root's, the largest) the transverse stiffness change `~ dT / l`, against its own part of
+    /// the matrix, mass `m l / (beta h^2)` plus bending `12 EI / l^3` (the smaller EI). Their
+    /// ratio is a bound on the relative change of `x^T S x` (Rayleigh: the element parts add),
+    /// and so on how much the stale matrix slows modified Newton. With the mass term alone it
+    /// would be `beta (h R / l)^2 d(Omega^2) / 2`, which grows as the square of the element
+    /// count and rebuilt the matrix that often on fine meshes; with the bending term it is
+    /// largest at `l^4 = 12 EI beta h^2 / m` and bounded whatever the mesh.
     fn speed_drift(&self, from: &Drive, to: &Drive, dt: f64) -> f64 {
         let w0 = from.frame.omega;
         let w1 = to.frame.omega;
@@ -1765,8 +1784,19 @@ impl BladeModel {
             ((w1[0] - w0[0]).powi(2) + (w1[1] - w0[1]).powi(2) + (w1[2] - w0[2]).powi(2)).sqrt();
         let n0: f64 = w0.iter().map(|v| v * v).sum();
         let n1: f64 = w1.iter().map(|v| v * v).sum();
-        let ne = self.structure.elements.len() as f64;
-        dt * dw + (dt * ne).powi(2) * (n1 - n0).abs() / 8.0
+        let st = &self.structure;
+        let tip = st.root_offset + st.length;
+        let bh2 = self.coeffs.beta * dt * dt;
+        let bending = 12.0 * st.sc.ei_flap.min(st.sc.ei_lag) / st.sc.m;
+        let worst = st
+            .elements
+            .iter()
+            .map(|e| {
+                let l2 = e.length * e.length;
+                1.0 / (l2 / bh2 + bending / l2)
+            })
+            .fold(0.0, f64::max);
+        dt * dw + 0.5 * tip * tip * (n1 - n0).abs() * worst
     }
 
     /// One substep to `t1`; if Newton fails even with a fresh matrix, the substep is split in
@@ -1836,7 +1866,7 @@ impl BladeModel {
                 // Relative: step lengths that differ by rounding (t = k h, integer
                 // nanoseconds) reuse the matrix; a function of the state and the step only.
                 (a.dt - dt).abs() > DT_REUSE_TOLERANCE * dt
-                    || self.state.newton_theta > 0.3
+                    || self.state.newton_theta > REBUILD_CONTRACTION
                     || self.speed_drift(&a.drive, &drive, dt) > self.config.solver.tangent_refresh
             }
         };
