@@ -136,25 +136,53 @@ impl Excitation {
     }
 }
 
-fn parameters(values: &Values) -> Result<DeviceParameters, String> {
-    let mode = match values.integer(vr::MODE) {
+/// The device's parameters from the values of [`parameter_variables`], declared from value
+/// reference `first` on (the ImpedanceDevice's own table starts at 0; RotorBlade's elsewhere).
+pub fn parameters_from(values: &Values, first: u32) -> Result<DeviceParameters, String> {
+    let real = |k: u32| values.real(first + k);
+    let mode = match values.integer(first + vr::MODE) {
         1 => DeviceMode::Unlocked,
         2 => DeviceMode::Locked,
         _ => DeviceMode::Switched,
     };
     let p = DeviceParameters {
         mode,
-        actuating_mass: values.real(vr::ACTUATING_MASS),
-        controlled_mass: values.real(vr::CONTROLLED_MASS),
-        k1: values.real(vr::K1),
-        k2: values.real(vr::K2),
-        c1: values.real(vr::C1),
-        c2: values.real(vr::C2),
-        friction_capacity: values.real(vr::FRICTION_CAPACITY),
-        min_dwell: values.real(vr::MIN_DWELL),
+        actuating_mass: real(vr::ACTUATING_MASS),
+        controlled_mass: real(vr::CONTROLLED_MASS),
+        k1: real(vr::K1),
+        k2: real(vr::K2),
+        c1: real(vr::C1),
+        c2: real(vr::C2),
+        friction_capacity: real(vr::FRICTION_CAPACITY),
+        min_dwell: real(vr::MIN_DWELL),
     };
     p.validate().map_err(|e| e.to_string())?;
     Ok(p)
+}
+
+/// The `device.*` parameters (FMU.md), in the order of [`vr`] `MODE..=MIN_DWELL`, with the
+/// defaults of [`DeviceParameters`]: the same declarations in every FMU that holds a device.
+#[rustfmt::skip] // a table: one variable a line
+pub fn parameter_variables() -> Vec<Variable> {
+    use Kind::FixedParameter;
+    let d = DeviceParameters::default();
+    let mode = match d.mode {
+        DeviceMode::Unlocked => 1,
+        DeviceMode::Locked => 2,
+        DeviceMode::Switched => 3,
+    };
+    let positive = |v: Variable| v.range(Some(0.0), None);
+    vec![
+        Variable::enumeration("device.mode", FixedParameter, &DEVICE_MODE, "Friction contact mode: unlocked, locked or switched (state-switch law)").start(mode),
+        positive(Variable::real("device.actuating_mass", FixedParameter, "kg", "Actuating mass m_a (seed Eq. 14); must be > 0").start(d.actuating_mass)),
+        positive(Variable::real("device.controlled_mass", FixedParameter, "kg", "Controlled mass m_c, the swashplate's share (seed Eq. 14); must be > 0").start(d.controlled_mass)),
+        positive(Variable::real("device.k1", FixedParameter, "N/m", "Spring k1 from the pitch horn to the controlled mass (swashplate); must be > 0").start(d.k1)),
+        positive(Variable::real("device.k2", FixedParameter, "N/m", "Spring k2 from the pitch horn to the actuating mass; must be > 0").start(d.k2)),
+        positive(Variable::real("device.c1", FixedParameter, "N.s/m", "Viscous damper c1 beside k1").start(d.c1)),
+        positive(Variable::real("device.c2", FixedParameter, "N.s/m", "Viscous damper c2 beside k2").start(d.c2)),
+        positive(Variable::real("device.friction_capacity", FixedParameter, "N", "Friction capacity F_max = mu N of the piezo-clamped contact").start(d.friction_capacity)),
+        positive(Variable::real("device.min_dwell", FixedParameter, "s", "Minimum time between two switches of the state-switch law (anti-chattering)").start(d.min_dwell)),
+    ]
 }
 
 impl Model for ImpedanceDevice {
@@ -173,26 +201,12 @@ impl Model for ImpedanceDevice {
         }
     }
 
+    #[rustfmt::skip] // a table: one variable a line
     fn variables() -> Vec<Variable> {
         use Kind::*;
-        let d = DeviceParameters::default();
-        let mode = match d.mode {
-            DeviceMode::Unlocked => 1,
-            DeviceMode::Locked => 2,
-            DeviceMode::Switched => 3,
-        };
-        let positive = |v: Variable| v.range(Some(0.0), None);
         let inputs = [vr::BASE_DISPLACEMENT, vr::BASE_VELOCITY];
-        vec![
-            Variable::enumeration("device.mode", FixedParameter, &DEVICE_MODE, "Friction contact mode: unlocked, locked or switched (state-switch law)").start(mode),
-            positive(Variable::real("device.actuating_mass", FixedParameter, "kg", "Actuating mass m_a (seed Eq. 14); must be > 0").start(d.actuating_mass)),
-            positive(Variable::real("device.controlled_mass", FixedParameter, "kg", "Controlled mass m_c, the swashplate's share (seed Eq. 14); must be > 0").start(d.controlled_mass)),
-            positive(Variable::real("device.k1", FixedParameter, "N/m", "Spring k1 from the pitch horn to the controlled mass (swashplate); must be > 0").start(d.k1)),
-            positive(Variable::real("device.k2", FixedParameter, "N/m", "Spring k2 from the pitch horn to the actuating mass; must be > 0").start(d.k2)),
-            positive(Variable::real("device.c1", FixedParameter, "N.s/m", "Viscous damper c1 beside k1").start(d.c1)),
-            positive(Variable::real("device.c2", FixedParameter, "N.s/m", "Viscous damper c2 beside k2").start(d.c2)),
-            positive(Variable::real("device.friction_capacity", FixedParameter, "N", "Friction capacity F_max = mu N of the piezo-clamped contact").start(d.friction_capacity)),
-            positive(Variable::real("device.min_dwell", FixedParameter, "s", "Minimum time between two switches of the state-switch law (anti-chattering)").start(d.min_dwell)),
+        let mut v = parameter_variables();
+        v.extend(vec![
             Variable::enumeration("excitation.mode", FixedParameter, &EXCITATION_MODE, "Source of the pitch-horn motion: inputs or built-in harmonic").start(2),
             Variable::real("excitation.amplitude", FixedParameter, "m", "Amplitude of the built-in harmonic pitch-horn motion").start(1e-3).range(Some(0.0), Some(1.0)),
             Variable::real("excitation.frequency", FixedParameter, "Hz", "Frequency of the built-in harmonic pitch-horn motion").start(20.0).range(Some(0.0), Some(1e4)),
@@ -213,11 +227,12 @@ impl Model for ImpedanceDevice {
             Variable::real("pitch_horn.velocity", Output, "m/s", "Pitch-horn point velocity the device sees").depends_on(&inputs),
             Variable::real("device.resonance_unlocked", CalculatedParameter, "Hz", "Natural frequency of the swashplate with the contact open, sqrt(k1/m_c)/(2 pi)"),
             Variable::real("device.resonance_locked", CalculatedParameter, "Hz", "Natural frequency with the contact stuck, sqrt((k1+k2)/(m_a+m_c))/(2 pi)"),
-        ]
+        ]);
+        v
     }
 
     fn new(values: &Values, start_time: f64) -> Result<Self, String> {
-        let params = parameters(values)?;
+        let params = parameters_from(values, 0)?;
         let excitation = match values.integer(vr::EXCITATION_MODE) {
             1 => Excitation::Input,
             _ => Excitation::Harmonic(Harmonic {
