@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ImpedanceDevice" guid="{be263ae2-a4d6-ff14-9a15-552219a9629d}" description="Semi-active impedance control device replacing a rotor blade's pitch link (seed Eqs. 14-15)" generationTool="RotorBlade fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ImpedanceDevice" guid="{f96656d5-fb89-7978-c764-eac74d576761}" description="Semi-active impedance control device replacing a rotor blade's pitch link (seed Eqs. 14-15)" generationTool="RotorBlade fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ImpedanceDevice" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -85,85 +85,89 @@
     <ScalarVariable name="device.min_dwell" valueReference="8" description="Minimum time between two switches of the state-switch law (anti-chattering)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" start="1e-4"/>
     </ScalarVariable>
-    <ScalarVariable name="excitation.mode" valueReference="9" description="Source of the pitch-horn motion: inputs or built-in harmonic" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="device.support_stiffness" valueReference="9" description="Support spring k_s from the controlled mass (swashplate) to the frame, the servo stiffness; rest at swashplate.position = 0 (0: none, the seed's floating swashplate)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="device.support_damping" valueReference="10" description="Viscous damper c_s beside the support spring" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="excitation.mode" valueReference="11" description="Source of the pitch-horn motion: inputs or built-in harmonic" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="ExcitationMode" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="excitation.amplitude" valueReference="10" description="Amplitude of the built-in harmonic pitch-horn motion" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="excitation.amplitude" valueReference="12" description="Amplitude of the built-in harmonic pitch-horn motion" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="1" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="excitation.frequency" valueReference="11" description="Frequency of the built-in harmonic pitch-horn motion" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="excitation.frequency" valueReference="13" description="Frequency of the built-in harmonic pitch-horn motion" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" min="0" max="10000" start="20"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.step" valueReference="12" description="Largest internal solver step, independent of the communication step" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.step" valueReference="14" description="Largest internal solver step, independent of the communication step" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="1e-7" max="0.1" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="base.displacement" valueReference="13" description="Pitch-horn point displacement w_bl (used when excitation.mode = input)" causality="input" variability="continuous">
+    <ScalarVariable name="base.displacement" valueReference="15" description="Pitch-horn point displacement w_bl (used when excitation.mode = input)" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="base.velocity" valueReference="14" description="Pitch-horn point velocity dw_bl/dt (used when excitation.mode = input)" causality="input" variability="continuous">
+    <ScalarVariable name="base.velocity" valueReference="16" description="Pitch-horn point velocity dw_bl/dt (used when excitation.mode = input)" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator.position" valueReference="15" description="Actuating mass position x_a" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="actuator.position" valueReference="17" description="Actuating mass position x_a" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator.velocity" valueReference="16" description="Actuating mass velocity dx_a/dt" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="actuator.velocity" valueReference="18" description="Actuating mass velocity dx_a/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="swashplate.position" valueReference="17" description="Controlled mass (swashplate) position x_c" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="swashplate.position" valueReference="19" description="Controlled mass (swashplate) position x_c" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="swashplate.velocity" valueReference="18" description="Controlled mass (swashplate) velocity dx_c/dt" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="swashplate.velocity" valueReference="20" description="Controlled mass (swashplate) velocity dx_c/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="device.friction_force" valueReference="19" description="Friction force F_f on the controlled mass (seed Eq. 14)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="device.friction_force" valueReference="21" description="Friction force F_f on the controlled mass (seed Eq. 14)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="device.engaged" valueReference="20" description="Whether the friction contact is engaged" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="device.engaged" valueReference="22" description="Whether the friction contact is engaged" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="device.switch_indicator" valueReference="21" description="State-switch indicator C = x_c' (x_a' - x_c') (seed Eq. 15)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="device.switch_indicator" valueReference="23" description="State-switch indicator C = x_c' (x_a' - x_c') (seed Eq. 15)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m2/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="device.force_on_blade" valueReference="22" description="Force of the device's springs and dampers on the pitch horn" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="device.force_on_blade" valueReference="24" description="Force of the device's springs and dampers on the pitch horn" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="device.dissipated_energy" valueReference="23" description="Energy dissipated by friction and the viscous dampers since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="device.dissipated_energy" valueReference="25" description="Energy dissipated by friction and the viscous dampers since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="device.friction_dissipated_energy" valueReference="24" description="Energy dissipated by friction since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="device.friction_dissipated_energy" valueReference="26" description="Energy dissipated by friction since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="pitch_horn.displacement" valueReference="25" description="Pitch-horn point displacement w_bl the device sees" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pitch_horn.displacement" valueReference="27" description="Pitch-horn point displacement w_bl the device sees" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="pitch_horn.velocity" valueReference="26" description="Pitch-horn point velocity the device sees" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pitch_horn.velocity" valueReference="28" description="Pitch-horn point velocity the device sees" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="device.resonance_unlocked" valueReference="27" description="Natural frequency of the swashplate with the contact open, sqrt(k1/m_c)/(2 pi)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="device.resonance_unlocked" valueReference="29" description="Natural frequency of the swashplate with the contact open, sqrt(k1/m_c)/(2 pi)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="device.resonance_locked" valueReference="28" description="Natural frequency with the contact stuck, sqrt((k1+k2)/(m_a+m_c))/(2 pi)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="device.resonance_locked" valueReference="30" description="Natural frequency with the contact stuck, sqrt((k1+k2)/(m_a+m_c))/(2 pi)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="16" dependencies="" dependenciesKind=""/>
-      <Unknown index="17" dependencies="" dependenciesKind=""/>
       <Unknown index="18" dependencies="" dependenciesKind=""/>
       <Unknown index="19" dependencies="" dependenciesKind=""/>
       <Unknown index="20" dependencies="" dependenciesKind=""/>
       <Unknown index="21" dependencies="" dependenciesKind=""/>
       <Unknown index="22" dependencies="" dependenciesKind=""/>
-      <Unknown index="23" dependencies="14 15" dependenciesKind="dependent dependent"/>
+      <Unknown index="23" dependencies="" dependenciesKind=""/>
       <Unknown index="24" dependencies="" dependenciesKind=""/>
-      <Unknown index="25" dependencies="" dependenciesKind=""/>
-      <Unknown index="26" dependencies="14 15" dependenciesKind="dependent dependent"/>
-      <Unknown index="27" dependencies="14 15" dependenciesKind="dependent dependent"/>
+      <Unknown index="25" dependencies="16 17" dependenciesKind="dependent dependent"/>
+      <Unknown index="26" dependencies="" dependenciesKind=""/>
+      <Unknown index="27" dependencies="" dependenciesKind=""/>
+      <Unknown index="28" dependencies="16 17" dependenciesKind="dependent dependent"/>
+      <Unknown index="29" dependencies="16 17" dependenciesKind="dependent dependent"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="16"/>
-      <Unknown index="17"/>
       <Unknown index="18"/>
       <Unknown index="19"/>
       <Unknown index="20"/>
@@ -176,6 +180,8 @@
       <Unknown index="27"/>
       <Unknown index="28"/>
       <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

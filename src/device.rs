@@ -6,16 +6,19 @@
 //! # Model
 //! Flap direction, seed Eq. 14 with viscous dampers beside the springs:
 //! ```text
-//! m_a x_a'' + c2 (x_a' - w') + k2 (x_a - w) = -F_f      actuating mass
-//! m_c x_c'' + c1 (x_c' - w') + k1 (x_c - w) = +F_f      controlled mass (swashplate)
+//! m_a x_a'' + c2 (x_a' - w') + k2 (x_a - w) = -F_f                      actuating mass
+//! m_c x_c'' + c1 (x_c' - w') + k1 (x_c - w) + c_s x_c' + k_s x_c = +F_f  controlled mass
 //! ```
+//! The controlled mass is the swashplate; its optional support spring and damper `k_s`, `c_s` to
+//! the frame (the servo's stiffness; zero in the seed's Eq. 14, where it floats) hold its rest
+//! position `x_c = 0`, so that a blade on the device keeps its collective pitch.
 //! `F_f` is the friction force the actuating mass puts on the controlled mass (and `-F_f` the reaction).
 //! Friction opposes relative motion: while slipping `F_f = F_max sign(x_a' - x_c')`, so the friction power
 //! `-F_f (x_a' - x_c') = -F_max |x_a' - x_c'|` is never positive.
 //!
 //! Contact states: *open* (`F_f = 0`), *slipping* (`F_f = +-F_max`), *sticking* (`x_a' = x_c'`, the two
 //! masses move as one with their relative displacement frozen, `F_f` = the stick force
-//! `(m_a P_c - m_c P_a) / (m_a + m_c)` with `P_c = k1 (x_c - w) + c1 (x_c' - w')`,
+//! `(m_a P_c - m_c P_a) / (m_a + m_c)` with `P_c = k1 (x_c - w) + c1 (x_c' - w') + k_s x_c + c_s x_c'`,
 //! `P_a = k2 (x_a - w) + c2 (x_a' - w')`, which keeps the accelerations equal). A stick lasts while
 //! `|F_f| <= F_max`; at `|F_f| = F_max` slip starts in the direction `sign(F_f)`; a slip that brings the
 //! relative velocity to zero sticks if the stick force is within capacity there, else it reverses.
@@ -182,6 +185,12 @@ pub struct DeviceParameters {
     pub friction_capacity: f64,
     /// Minimum time between two switches of the contact in switched mode (s), > 0 (anti-chattering).
     pub min_dwell: f64,
+    /// Support spring `k_s` from the controlled mass to the frame (N/m), >= 0 (0: none, the
+    /// seed's Eq. 14): the swashplate's servo stiffness. Its rest position is `x_c = 0`, so a
+    /// user measures positions from the swashplate's rest height.
+    pub support_stiffness: f64,
+    /// Viscous damper `c_s` beside the support spring (N s/m), >= 0.
+    pub support_damping: f64,
 }
 
 impl Default for DeviceParameters {
@@ -203,6 +212,9 @@ impl Default for DeviceParameters {
             friction_capacity: 200.0,
             // 0.1 ms: a piezo clamp's switching time, 2% of the 6/rev period.
             min_dwell: 1e-4,
+            // The seed's device: the swashplate floats on k1.
+            support_stiffness: 0.0,
+            support_damping: 0.0,
         }
     }
 }
@@ -266,11 +278,22 @@ impl DeviceParameters {
                 ),
             });
         }
+        non_negative("device.support_stiffness", "N/m", self.support_stiffness)?;
+        non_negative("device.support_damping", "N s/m", self.support_damping)?;
         positive("device.min_dwell", "s", self.min_dwell)
     }
 
     fn total_mass(&self) -> f64 {
         self.actuating_mass + self.controlled_mass
+    }
+
+    /// Everything that holds the controlled mass to the pitch horn and the frame: `k1 + k_s`,
+    /// `c1 + c_s`.
+    fn controlled_stiffness(&self) -> (f64, f64) {
+        (
+            self.k1 + self.support_stiffness,
+            self.c1 + self.support_damping,
+        )
     }
 }
 
@@ -314,9 +337,12 @@ impl DeviceState {
         0.5 * (p.actuating_mass * self.v_a * self.v_a + p.controlled_mass * self.v_c * self.v_c)
     }
 
-    /// Energy stored in the springs for base displacement `w` (m), in J.
+    /// Energy stored in the springs for base displacement `w` (m), in J (the support spring's
+    /// included).
     pub fn potential_energy(&self, p: &DeviceParameters, w: f64) -> f64 {
-        0.5 * (p.k1 * (self.x_c - w).powi(2) + p.k2 * (self.x_a - w).powi(2))
+        0.5 * (p.k1 * (self.x_c - w).powi(2)
+            + p.k2 * (self.x_a - w).powi(2)
+            + p.support_stiffness * self.x_c * self.x_c)
     }
 
     /// Relative velocity `v_a - v_c` (m/s).
@@ -485,8 +511,8 @@ type Product = (f64, Augmented, Augmented);
 /// (integrated term by term on a Taylor series) and as symmetric forms `z^T Q z` (for Gramians).
 #[derive(Clone, Debug)]
 struct EnergyRates {
-    /// Viscous dissipation `c1 (v_c - w')^2 + c2 (v_a - w')^2` (W).
-    viscous: [Product; 2],
+    /// Viscous dissipation `c1 (v_c - w')^2 + c2 (v_a - w')^2 + c_s v_c^2` (W).
+    viscous: [Product; 3],
     /// Power of the pitch horn into the device, `-F_blade w'` (W).
     base: [Product; 1],
     viscous_form: SystemMatrix,
@@ -513,9 +539,11 @@ impl EnergyRates {
             (WD, -p.c1 - p.c2),
         ]);
         let base_velocity = functional(&[(WD, 1.0)]);
+        let support_damper = functional(&[(VC, 1.0)]);
         let viscous = [
             (p.c1, controlled_damper, controlled_damper),
             (p.c2, actuator_damper, actuator_damper),
+            (p.support_damping, support_damper, support_damper),
         ];
         let base = [(-1.0, blade_force, base_velocity)];
         let form = |products: &[Product]| {
@@ -550,6 +578,7 @@ fn gramian(a: &SystemMatrix, q: &SystemMatrix, length: f64) -> SystemMatrix {
 impl LinearSystem {
     fn new(p: &DeviceParameters) -> Self {
         let (ma, mc, m) = (p.actuating_mass, p.controlled_mass, p.total_mass());
+        let (kc, cc) = p.controlled_stiffness();
         let mut free = SystemMatrix::zeros();
         free[(XA, VA)] = 1.0;
         free[(VA, XA)] = -p.k2 / ma;
@@ -558,8 +587,8 @@ impl LinearSystem {
         free[(VA, WD)] = p.c2 / ma;
         free[(VA, FF)] = -1.0 / ma;
         free[(XC, VC)] = 1.0;
-        free[(VC, XC)] = -p.k1 / mc;
-        free[(VC, VC)] = -p.c1 / mc;
+        free[(VC, XC)] = -kc / mc;
+        free[(VC, VC)] = -cc / mc;
         free[(VC, W)] = p.k1 / mc;
         free[(VC, WD)] = p.c1 / mc;
         free[(VC, FF)] = 1.0 / mc;
@@ -574,17 +603,17 @@ impl LinearSystem {
                 stuck[(row, col)] = 0.0;
             }
             stuck[(row, XA)] = -p.k2 / m;
-            stuck[(row, XC)] = -p.k1 / m;
+            stuck[(row, XC)] = -kc / m;
             stuck[(row, VA)] = -p.c2 / m;
-            stuck[(row, VC)] = -p.c1 / m;
+            stuck[(row, VC)] = -cc / m;
             stuck[(row, W)] = (p.k1 + p.k2) / m;
             stuck[(row, WD)] = (p.c1 + p.c2) / m;
         }
         let rate = |k: f64, c: f64, m: f64| (k / m).sqrt() + c / m;
         let rate_bound =
             rate(p.k2, p.c2, ma)
-                .max(rate(p.k1, p.c1, mc))
-                .max(rate(p.k1 + p.k2, p.c1 + p.c2, m));
+                .max(rate(kc, cc, mc))
+                .max(rate(kc + p.k2, cc + p.c2, m));
         Self {
             free,
             stuck,
@@ -822,12 +851,14 @@ fn relative_velocity_functional() -> Affine {
     Affine { c, d: 0.0 }
 }
 
-/// The stick force `(m_a P_c - m_c P_a) / (m_a + m_c)` as a functional of the augmented state.
+/// The stick force `(m_a P_c - m_c P_a) / (m_a + m_c)` as a functional of the augmented state
+/// (`P_c` with the support spring's `k_s x_c + c_s x_c'`).
 fn stick_force_functional(p: &DeviceParameters) -> Affine {
     let (ma, mc, m) = (p.actuating_mass, p.controlled_mass, p.total_mass());
+    let (kc, cc) = p.controlled_stiffness();
     let mut c = Augmented::zeros();
-    c[XC] = ma * p.k1 / m;
-    c[VC] = ma * p.c1 / m;
+    c[XC] = ma * kc / m;
+    c[VC] = ma * cc / m;
     c[XA] = -mc * p.k2 / m;
     c[VA] = -mc * p.c2 / m;
     c[W] = (mc * p.k2 - ma * p.k1) / m;
@@ -1617,9 +1648,17 @@ pub mod analytic {
         support / (support - m * omega * omega)
     }
 
+    /// `X / W` of a mass `m` on a spring `k`, damper `c` to the moving base and a support spring
+    /// `ks`, damper `cs` to the frame: `(k + i omega c) / (k + ks - omega^2 m + i omega (c + cs))`.
+    pub fn supported(m: f64, k: f64, c: f64, ks: f64, cs: f64, omega: f64) -> Complex<f64> {
+        let link = Complex::new(k, omega * c);
+        link / (link + Complex::new(ks, omega * cs) - m * omega * omega)
+    }
+
     /// Swashplate motion over base motion, unlocked: `X_c / W`.
     pub fn transmissibility_unlocked(p: &DeviceParameters, omega: f64) -> Complex<f64> {
-        base_excited(p.controlled_mass, p.k1, p.c1, omega)
+        let (ks, cs) = (p.support_stiffness, p.support_damping);
+        supported(p.controlled_mass, p.k1, p.c1, ks, cs, omega)
     }
 
     /// Actuating mass motion over base motion, unlocked: `X_a / W`.
@@ -1629,34 +1668,52 @@ pub mod analytic {
 
     /// Swashplate (and actuating mass) motion over base motion, locked: `X_c / W`.
     pub fn transmissibility_locked(p: &DeviceParameters, omega: f64) -> Complex<f64> {
-        base_excited(p.total_mass(), p.k1 + p.k2, p.c1 + p.c2, omega)
+        let (ks, cs) = (p.support_stiffness, p.support_damping);
+        supported(p.total_mass(), p.k1 + p.k2, p.c1 + p.c2, ks, cs, omega)
     }
 
-    /// Force on the pitch horn over base motion, unlocked (N/m): `omega^2 (m_a X_a + m_c X_c) / W`
-    /// (the device's force on the horn is minus the masses' total inertia force).
+    /// The springs' and dampers' force on the pitch horn over base motion (N/m), from the
+    /// masses' motion ratios `X_c / W`, `X_a / W`: `(k1 + i omega c1) (X_c / W - 1) + (k2 + i
+    /// omega c2) (X_a / W - 1)`.
+    fn horn_force(
+        p: &DeviceParameters,
+        omega: f64,
+        xc: Complex<f64>,
+        xa: Complex<f64>,
+    ) -> Complex<f64> {
+        Complex::new(p.k1, omega * p.c1) * (xc - 1.0)
+            + Complex::new(p.k2, omega * p.c2) * (xa - 1.0)
+    }
+
+    /// Force on the pitch horn over base motion, unlocked (N/m); without a support spring it is
+    /// `omega^2 (m_a X_a + m_c X_c) / W`, minus the masses' total inertia force.
     pub fn blade_force_unlocked(p: &DeviceParameters, omega: f64) -> Complex<f64> {
-        (actuator_transmissibility_unlocked(p, omega) * p.actuating_mass
-            + transmissibility_unlocked(p, omega) * p.controlled_mass)
-            * (omega * omega)
+        let xc = transmissibility_unlocked(p, omega);
+        horn_force(p, omega, xc, actuator_transmissibility_unlocked(p, omega))
     }
 
-    /// Force on the pitch horn over base motion, locked (N/m): `omega^2 (m_a + m_c) X / W`.
+    /// Force on the pitch horn over base motion, locked (N/m); without a support spring
+    /// `omega^2 (m_a + m_c) X / W`.
     pub fn blade_force_locked(p: &DeviceParameters, omega: f64) -> Complex<f64> {
-        transmissibility_locked(p, omega) * (p.total_mass() * omega * omega)
+        let x = transmissibility_locked(p, omega);
+        horn_force(p, omega, x, x)
     }
 
     /// Friction force needed to keep the masses stuck over base motion, locked (N/m):
-    /// `(m_a (k1 + i omega c1) - m_c (k2 + i omega c2)) (X / W - 1) / (m_a + m_c)`. With a stuck
-    /// offset `delta = x_a - x_c` a constant `-k1 k2 delta / (k1 + k2)` adds to it.
+    /// `(m_a P_c - m_c P_a) / (m_a + m_c)` with `P_c = (k1 + i omega c1) (X / W - 1) + (k_s + i
+    /// omega c_s) X / W`, `P_a = (k2 + i omega c2) (X / W - 1)`. With a stuck offset `delta = x_a
+    /// - x_c` a constant adds to it (`-k1 k2 delta / (k1 + k2)` without a support).
     pub fn stick_force_locked(p: &DeviceParameters, omega: f64) -> Complex<f64> {
-        let ma_side = Complex::new(p.k1, omega * p.c1) * p.actuating_mass;
-        let mc_side = Complex::new(p.k2, omega * p.c2) * p.controlled_mass;
-        (ma_side - mc_side) * (transmissibility_locked(p, omega) - 1.0) / p.total_mass()
+        let x = transmissibility_locked(p, omega);
+        let pc = Complex::new(p.k1, omega * p.c1) * (x - 1.0)
+            + Complex::new(p.support_stiffness, omega * p.support_damping) * x;
+        let pa = Complex::new(p.k2, omega * p.c2) * (x - 1.0);
+        (pc * p.actuating_mass - pa * p.controlled_mass) / p.total_mass()
     }
 
-    /// Undamped natural frequency of the swashplate, unlocked: `sqrt(k1 / m_c)` (rad/s).
+    /// Undamped natural frequency of the swashplate, unlocked: `sqrt((k1 + k_s) / m_c)` (rad/s).
     pub fn natural_frequency_unlocked(p: &DeviceParameters) -> f64 {
-        (p.k1 / p.controlled_mass).sqrt()
+        ((p.k1 + p.support_stiffness) / p.controlled_mass).sqrt()
     }
 
     /// Undamped natural frequency of the actuating mass, unlocked: `sqrt(k2 / m_a)` (rad/s).
@@ -1664,9 +1721,9 @@ pub mod analytic {
         (p.k2 / p.actuating_mass).sqrt()
     }
 
-    /// Undamped natural frequency, locked: `sqrt((k1 + k2) / (m_a + m_c))` (rad/s).
+    /// Undamped natural frequency, locked: `sqrt((k1 + k2 + k_s) / (m_a + m_c))` (rad/s).
     pub fn natural_frequency_locked(p: &DeviceParameters) -> f64 {
-        ((p.k1 + p.k2) / p.total_mass()).sqrt()
+        ((p.k1 + p.k2 + p.support_stiffness) / p.total_mass()).sqrt()
     }
 
     /// Frequency of the peak of `|base_excited|` (rad/s):
@@ -1681,12 +1738,12 @@ pub mod analytic {
         omega_n * (((1.0 + 8.0 * z2).sqrt() - 1.0) / (4.0 * z2)).sqrt()
     }
 
-    /// Peak frequency of the unlocked swashplate transmissibility (rad/s).
+    /// Peak frequency of the unlocked swashplate transmissibility (rad/s; without a support).
     pub fn peak_frequency_unlocked(p: &DeviceParameters) -> f64 {
         peak_frequency(p.controlled_mass, p.k1, p.c1)
     }
 
-    /// Peak frequency of the locked transmissibility (rad/s).
+    /// Peak frequency of the locked transmissibility (rad/s; without a support).
     pub fn peak_frequency_locked(p: &DeviceParameters) -> f64 {
         peak_frequency(p.total_mass(), p.k1 + p.k2, p.c1 + p.c2)
     }
@@ -1839,12 +1896,18 @@ mod tests {
     #[test]
     fn passive_modes_match_the_analytical_transmissibility() {
         let mut worst: f64 = 0.0;
-        for (mode, capacity) in [
-            (DeviceMode::Unlocked, 200.0),
-            (DeviceMode::Locked, f64::INFINITY),
+        // With and without a support spring (servo) to the frame: unlocked it moves the
+        // swashplate's resonance from 55 Hz to 103 Hz, locked from 217 Hz to 226 Hz.
+        for (mode, capacity, support) in [
+            (DeviceMode::Unlocked, 200.0, (0.0, 0.0)),
+            (DeviceMode::Locked, f64::INFINITY, (0.0, 0.0)),
+            (DeviceMode::Unlocked, 200.0, (3e5, 15.0)),
+            (DeviceMode::Locked, f64::INFINITY, (3e5, 15.0)),
         ] {
             let p = DeviceParameters {
                 friction_capacity: capacity,
+                support_stiffness: support.0,
+                support_damping: support.1,
                 ..with_mode(mode)
             };
             for f in sweep() {
@@ -1869,7 +1932,7 @@ mod tests {
                 let phase_error = (r.transmissibility / motion).arg().abs();
                 assert!(
                     motion_error < 0.01 && force_error < 0.01 && phase_error < 0.01,
-                    "{mode:?} at {f:.1} Hz: |X_c/W| {:.5} vs {:.5}, |F/W| {:.2} vs {:.2}, phase {phase_error:.2e} rad",
+                    "{mode:?} (support {support:?}) at {f:.1} Hz: |X_c/W| {:.5} vs {:.5}, |F/W| {:.2} vs {:.2}, phase {phase_error:.2e} rad",
                     r.transmissibility.norm(),
                     motion.norm(),
                     r.blade_force.norm(),
@@ -2282,7 +2345,8 @@ mod tests {
 
     /// Energy balance: the work of the pitch horn equals the change of stored energy plus the friction
     /// and viscous dissipation (0.5% required; the scheme conserves it to rounding and quadrature).
-    /// Switched with chatter (60 Hz), switched with a rigid clamp (plastic impacts), locked slipping.
+    /// Switched with chatter (60 Hz), switched with a rigid clamp (plastic impacts), locked slipping,
+    /// switched on a support spring.
     #[test]
     fn energy_balance_holds() {
         let cases = [
@@ -2300,6 +2364,15 @@ mod tests {
                     ..with_mode(DeviceMode::Locked)
                 },
                 217.0,
+            ),
+            // Switched on a support spring and damper (their energy and dissipation booked).
+            (
+                DeviceParameters {
+                    support_stiffness: 3e5,
+                    support_damping: 15.0,
+                    ..DeviceParameters::default()
+                },
+                90.0,
             ),
         ];
         for (p, f) in cases {

@@ -60,26 +60,28 @@ pub mod vr {
     pub const C2: u32 = 6;
     pub const FRICTION_CAPACITY: u32 = 7;
     pub const MIN_DWELL: u32 = 8;
-    pub const EXCITATION_MODE: u32 = 9;
-    pub const EXCITATION_AMPLITUDE: u32 = 10;
-    pub const EXCITATION_FREQUENCY: u32 = 11;
-    pub const SOLVER_STEP: u32 = 12;
-    pub const BASE_DISPLACEMENT: u32 = 13;
-    pub const BASE_VELOCITY: u32 = 14;
-    pub const ACTUATOR_POSITION: u32 = 15;
-    pub const ACTUATOR_VELOCITY: u32 = 16;
-    pub const SWASHPLATE_POSITION: u32 = 17;
-    pub const SWASHPLATE_VELOCITY: u32 = 18;
-    pub const FRICTION_FORCE: u32 = 19;
-    pub const ENGAGED: u32 = 20;
-    pub const SWITCH_INDICATOR: u32 = 21;
-    pub const FORCE_ON_BLADE: u32 = 22;
-    pub const DISSIPATED_ENERGY: u32 = 23;
-    pub const FRICTION_DISSIPATED_ENERGY: u32 = 24;
-    pub const PITCH_HORN_DISPLACEMENT: u32 = 25;
-    pub const PITCH_HORN_VELOCITY: u32 = 26;
-    pub const RESONANCE_UNLOCKED: u32 = 27;
-    pub const RESONANCE_LOCKED: u32 = 28;
+    pub const SUPPORT_STIFFNESS: u32 = 9;
+    pub const SUPPORT_DAMPING: u32 = 10;
+    pub const EXCITATION_MODE: u32 = 11;
+    pub const EXCITATION_AMPLITUDE: u32 = 12;
+    pub const EXCITATION_FREQUENCY: u32 = 13;
+    pub const SOLVER_STEP: u32 = 14;
+    pub const BASE_DISPLACEMENT: u32 = 15;
+    pub const BASE_VELOCITY: u32 = 16;
+    pub const ACTUATOR_POSITION: u32 = 17;
+    pub const ACTUATOR_VELOCITY: u32 = 18;
+    pub const SWASHPLATE_POSITION: u32 = 19;
+    pub const SWASHPLATE_VELOCITY: u32 = 20;
+    pub const FRICTION_FORCE: u32 = 21;
+    pub const ENGAGED: u32 = 22;
+    pub const SWITCH_INDICATOR: u32 = 23;
+    pub const FORCE_ON_BLADE: u32 = 24;
+    pub const DISSIPATED_ENERGY: u32 = 25;
+    pub const FRICTION_DISSIPATED_ENERGY: u32 = 26;
+    pub const PITCH_HORN_DISPLACEMENT: u32 = 27;
+    pub const PITCH_HORN_VELOCITY: u32 = 28;
+    pub const RESONANCE_UNLOCKED: u32 = 29;
+    pub const RESONANCE_LOCKED: u32 = 30;
 }
 
 const DOCUMENTATION: &str = r#"
@@ -91,8 +93,12 @@ to the pitch-horn point <i>w<sub>bl</sub></i>; a piezo-clamped friction contact 
 <i>F<sub>max</sub> = &mu;N</i> couples the two masses:</p>
 <pre>
 m_a x_a'' + c2 (x_a' - w') + k2 (x_a - w) = -F_f
-m_c x_c'' + c1 (x_c' - w') + k1 (x_c - w) = +F_f
+m_c x_c'' + c1 (x_c' - w') + k1 (x_c - w) + c_s x_c' + k_s x_c = +F_f
 </pre>
+<p>The support spring and damper <i>k<sub>s</sub></i>, <i>c<sub>s</sub></i> from the
+swashplate to the frame (<code>device.support_stiffness</code>,
+<code>device.support_damping</code>) are zero by default, as in the seed: the swashplate then
+floats on <i>k<sub>1</sub></i>.</p>
 <p>Engaged, the contact sticks (the masses move as one) while the force needed is below
 <i>F<sub>max</sub></i> and slips with <i>F<sub>f</sub> = F<sub>max</sub></i> otherwise. In
 <code>switched</code> mode the state-switch law <i>C = x<sub>c</sub>'(x<sub>a</sub>' -
@@ -155,12 +161,14 @@ pub fn parameters_from(values: &Values, first: u32) -> Result<DeviceParameters, 
         c2: real(vr::C2),
         friction_capacity: real(vr::FRICTION_CAPACITY),
         min_dwell: real(vr::MIN_DWELL),
+        support_stiffness: real(vr::SUPPORT_STIFFNESS),
+        support_damping: real(vr::SUPPORT_DAMPING),
     };
     p.validate().map_err(|e| e.to_string())?;
     Ok(p)
 }
 
-/// The `device.*` parameters (FMU.md), in the order of [`vr`] `MODE..=MIN_DWELL`, with the
+/// The `device.*` parameters (FMU.md), in the order of [`vr`] `MODE..=SUPPORT_DAMPING`, with the
 /// defaults of [`DeviceParameters`]: the same declarations in every FMU that holds a device.
 #[rustfmt::skip] // a table: one variable a line
 pub fn parameter_variables() -> Vec<Variable> {
@@ -182,6 +190,8 @@ pub fn parameter_variables() -> Vec<Variable> {
         positive(Variable::real("device.c2", FixedParameter, "N.s/m", "Viscous damper c2 beside k2").start(d.c2)),
         positive(Variable::real("device.friction_capacity", FixedParameter, "N", "Friction capacity F_max = mu N of the piezo-clamped contact").start(d.friction_capacity)),
         positive(Variable::real("device.min_dwell", FixedParameter, "s", "Minimum time between two switches of the state-switch law (anti-chattering)").start(d.min_dwell)),
+    positive(Variable::real("device.support_stiffness", FixedParameter, "N/m", "Support spring k_s from the controlled mass (swashplate) to the frame, the servo stiffness; rest at swashplate.position = 0 (0: none, the seed's floating swashplate)").start(d.support_stiffness)),
+    positive(Variable::real("device.support_damping", FixedParameter, "N.s/m", "Viscous damper c_s beside the support spring").start(d.support_damping)),
     ]
 }
 
