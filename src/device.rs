@@ -162,7 +162,7 @@ pub enum DeviceMode {
 /// peaks of 34.7 (unlocked) and 56.8 (locked); from rest it stays locked after its first engagement up
 /// to about 48 Hz and keeps switching above. 300 N gives a similar peak, 30-100 N a worse one. The
 /// masses are free choices (only the frequencies and ratios matter); all of them remain parameters.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct DeviceParameters {
     /// Contact operation (`device.mode`).
     pub mode: DeviceMode,
@@ -322,6 +322,15 @@ impl DeviceState {
     /// Relative velocity `v_a - v_c` (m/s).
     pub fn relative_velocity(&self) -> f64 {
         self.v_a - self.v_c
+    }
+
+    /// Force on the pitch horn (N, positive along `w`) for the base displacement `w` (m) and
+    /// velocity `w_dot` (m/s): `k1 (x_c - w) + k2 (x_a - w) + c1 (x_c' - w') + c2 (x_a' - w')`.
+    pub fn force_on_blade(&self, p: &DeviceParameters, w: f64, w_dot: f64) -> f64 {
+        p.k1 * (self.x_c - w)
+            + p.k2 * (self.x_a - w)
+            + p.c1 * (self.v_c - w_dot)
+            + p.c2 * (self.v_a - w_dot)
     }
 }
 
@@ -1179,8 +1188,7 @@ impl Device {
     /// Force of the device on the pitch horn (N, positive along `w`) for the base displacement `w` (m)
     /// and velocity `w_dot` (m/s): `k1 (x_c - w) + k2 (x_a - w) + c1 (x_c' - w') + c2 (x_a' - w')`.
     pub fn force_on_blade(&self, w: f64, w_dot: f64) -> f64 {
-        let (p, s) = (&self.params, &self.state);
-        p.k1 * (s.x_c - w) + p.k2 * (s.x_a - w) + p.c1 * (s.v_c - w_dot) + p.c2 * (s.v_a - w_dot)
+        self.state.force_on_blade(&self.params, w, w_dot)
     }
 
     /// The friction force that would keep the two masses stuck, for base `w` (m), `w_dot` (m/s), in N.
@@ -1748,7 +1756,7 @@ mod tests {
             let samples = 32;
             let dt = 1.0 / self.frequency / samples as f64;
             let solver_step = dt / (dt / self.max_solver_step).ceil();
-            let mut device = Device::new(self.params.clone(), 0.0, &base).unwrap();
+            let mut device = Device::new(self.params, 0.0, &base).unwrap();
             if let Some(start) = self.start {
                 device.set_state(start);
             }
@@ -1851,7 +1859,7 @@ mod tests {
                 let omega = TAU * f;
                 let r = Run {
                     settle: 2.0,
-                    ..Run::new(p.clone(), f)
+                    ..Run::new(p, f)
                 }
                 .go();
                 let (motion, force) = match mode {
@@ -1907,7 +1915,7 @@ mod tests {
                     amplitude: AMPLITUDE,
                     frequency: f,
                 };
-                let mut d = Device::new(p.clone(), 0.0, &base).unwrap();
+                let mut d = Device::new(p, 0.0, &base).unwrap();
                 let (mut t, mut x) = (Vec::new(), Vec::new());
                 for i in 0..3000 {
                     d.step(i as f64 * 1e-3, 1e-3, 1e-3, &base).unwrap();
@@ -1940,7 +1948,7 @@ mod tests {
             analytic::transmissibility_locked(&p, analytic::peak_frequency_locked(&p)).norm();
         let (mut peak, mut excursion): (f64, f64) = (0.0, 0.0);
         for f in sweep() {
-            let r = Run::new(p.clone(), f).go();
+            let r = Run::new(p, f).go();
             assert!(
                 r.device.dissipated_energy() > 0.0,
                 "no dissipation at {f:.1} Hz"
@@ -1971,7 +1979,7 @@ mod tests {
         let stick_force = |f: f64| AMPLITUDE * analytic::stick_force_locked(&p, TAU * f).norm();
 
         // Locked branch: one engagement that sticks, then nothing; the response is the locked one.
-        let r = Run::new(p.clone(), 35.0).go();
+        let r = Run::new(p, 35.0).go();
         let transitions: Vec<Transition> = r.events.iter().map(|e| e.transition).collect();
         assert!(
             transitions == [Transition::Engage]
@@ -1990,7 +1998,7 @@ mod tests {
         ] {
             let r = Run {
                 start,
-                ..Run::new(p.clone(), f)
+                ..Run::new(p, f)
             }
             .go();
             let per_period = |n: usize| n as f64 / 20.0;
@@ -2012,7 +2020,7 @@ mod tests {
         assert!(stick_force(60.0) < p.friction_capacity);
         let r = Run {
             start: Some(locked_steady_state(&p, TAU * 60.0)),
-            ..Run::new(p.clone(), 60.0)
+            ..Run::new(p, 60.0)
         }
         .go();
         assert!(r.events.is_empty() && r.device.state().sticking);
@@ -2071,7 +2079,7 @@ mod tests {
             displacement: 0.0,
             velocity: 0.0,
         };
-        let mut device = Device::new(p.clone(), 0.0, &still).unwrap();
+        let mut device = Device::new(p, 0.0, &still).unwrap();
         let x0 = 1e-3;
         device.set_state(DeviceState {
             x_a: x0,
@@ -2151,7 +2159,7 @@ mod tests {
             frequency: 150.0,
         };
         let events = |solver_step: f64| {
-            let mut d = Device::new(p.clone(), 0.0, &base).unwrap();
+            let mut d = Device::new(p, 0.0, &base).unwrap();
             d.log_events(true);
             d.step(0.0, 0.03, solver_step, &base).unwrap();
             d.take_events()
@@ -2200,9 +2208,9 @@ mod tests {
             frequency: 150.0,
         };
         let (t_end, solver_step) = (0.2, 1e-4);
-        let mut one = Device::new(p.clone(), 0.0, &base).unwrap();
+        let mut one = Device::new(p, 0.0, &base).unwrap();
         let one_report = one.step(0.0, t_end, solver_step, &base).unwrap();
-        let mut many = Device::new(p.clone(), 0.0, &base).unwrap();
+        let mut many = Device::new(p, 0.0, &base).unwrap();
         let mut many_report = StepReport::default();
         let (mut t, mut seed, mut calls) = (0.0, 7u64, 0);
         while t < t_end {
@@ -2243,7 +2251,7 @@ mod tests {
             velocity: 0.05,
         };
         let run = |solver_step: f64| {
-            let mut d = Device::new(p.clone(), 0.0, &ramp).unwrap();
+            let mut d = Device::new(p, 0.0, &ramp).unwrap();
             d.set_state(DeviceState {
                 x_a: -1e-3,
                 x_c: 5e-4,
@@ -2307,7 +2315,7 @@ mod tests {
                 amplitude: AMPLITUDE,
                 frequency: f,
             };
-            let mut d = Device::new(p.clone(), 0.0, &base).unwrap();
+            let mut d = Device::new(p, 0.0, &base).unwrap();
             let stored_start = d.stored_energy(base.at(0.0).0);
             let report = d.step(0.0, 0.5, 1e-3, &base).unwrap();
             let s = *d.state();
@@ -2338,7 +2346,7 @@ mod tests {
             ..with_mode(DeviceMode::Locked)
         };
         let f = analytic::peak_frequency_locked(&p) / TAU;
-        let r = Run::new(p.clone(), f).go();
+        let r = Run::new(p, f).go();
         println!(
             "locked, F_max 50 N, {f:.1} Hz: {:?}, |X_c/W| {:.3}",
             r.window,
