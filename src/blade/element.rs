@@ -93,6 +93,10 @@ pub struct Drive {
     pub downwash: f64,
     /// The hub's Z axis (the shaft, up) in blade-frame components: the downwash's direction.
     pub up: [f64; 3],
+    /// The impedance control device's force on the horn tip (hub +Z, N) as an affine function
+    /// of the tip's height `w` (m) and its rate `w'` (m/s) at the drive's instant:
+    /// `[f0, kw, cw]`, `F = f0 + kw w + cw w'` (zero without the device).
+    pub device_force: [f64; 3],
 }
 
 impl Default for Drive {
@@ -104,6 +108,7 @@ impl Default for Drive {
             pitch: [0.0; 3],
             downwash: 0.0,
             up: [0.0, 0.0, 1.0],
+            device_force: [0.0; 3],
         }
     }
 }

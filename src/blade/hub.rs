@@ -23,6 +23,7 @@
 
 use super::pitch_link::{HornSide, PitchLinkGeometry};
 use super::scalar::{Real, V3};
+use crate::device::DeviceParameters;
 use serde::{Deserialize, Serialize};
 
 /// A hinge's spring and damper (about its axis), or locked.
@@ -52,6 +53,22 @@ pub struct ArticulatedHub {
     pub pitch_horn_length: f64,
     pub flap: Hinge,
     pub lag: Hinge,
+    /// What holds the horn tip (`device.pitch_link`): the rigid link, or the impedance control
+    /// device with its internal swashplate (MODEL.md section 5). Needs a horn.
+    pub pitch_restraint: PitchRestraint,
+}
+
+/// What replaces, or is, the pitch link at the horn tip.
+#[derive(Clone, Copy, Debug, PartialEq, Default, Serialize, Deserialize)]
+pub enum PitchRestraint {
+    /// A rigid vertical link: the root pitch follows the hinge angles and the controls.
+    #[default]
+    Rigid,
+    /// The impedance control device of seed Eqs. 14-15 in place of the link, its controlled mass
+    /// the (internal) swashplate: the root pitch becomes an unknown, held only by the device's
+    /// springs (whose masses float: the device transmits no static force) and the blade's own
+    /// torsional loads.
+    Device(DeviceParameters),
 }
 
 impl ArticulatedHub {
@@ -64,8 +81,25 @@ impl ArticulatedHub {
         }
     }
 
-    /// The rigid pitch link's geometry (None without a horn).
+    /// The rigid pitch link's geometry (None without a horn, or with the device in its place).
     pub fn pitch_link(&self) -> Option<PitchLinkGeometry> {
+        if self.pitch_restraint != PitchRestraint::Rigid {
+            return None;
+        }
+        self.horn()
+    }
+
+    /// The impedance control device in place of the link, with the horn's geometry (None with
+    /// the rigid link or without a horn).
+    pub fn pitch_device(&self) -> Option<(PitchLinkGeometry, DeviceParameters)> {
+        match self.pitch_restraint {
+            PitchRestraint::Device(p) => self.horn().map(|g| (g, p)),
+            PitchRestraint::Rigid => None,
+        }
+    }
+
+    /// The horn's geometry (None without a horn).
+    fn horn(&self) -> Option<PitchLinkGeometry> {
         (self.pitch_horn_length > 0.0).then_some(PitchLinkGeometry {
             flap_hinge_offset: self.flap_hinge_offset,
             lag_hinge_offset: self.lag_hinge_offset,
@@ -102,6 +136,22 @@ impl ArticulatedHub {
             if !(v.is_finite() && (0.0..=1e9).contains(&v)) {
                 return Err(bad(name, v, "in [0, 1e9]".into()));
             }
+        }
+        if let PitchRestraint::Device(p) = &self.pitch_restraint {
+            if self.pitch_horn_length <= 0.0 {
+                return Err(bad(
+                    "hub.pitch_horn_length",
+                    self.pitch_horn_length,
+                    "> 0 m: the device acts on the horn tip (device.pitch_link = device)".into(),
+                ));
+            }
+            p.validate().map_err(|e| {
+                bad(
+                    e.variable,
+                    f64::NAN,
+                    format!("{} (device.pitch_link = device)", e.message),
+                )
+            })?;
         }
         Ok(())
     }

@@ -45,7 +45,8 @@ impl Linearization {
     /// angles count with the motion they carry.
     fn field_of(&self, dof: usize) -> usize {
         if dof >= self.element_dofs {
-            [2, 1][dof - self.element_dofs]
+            // Flap, lag, and the root pitch (with the device) with the twist.
+            [2, 1, 3][dof - self.element_dofs]
         } else {
             (dof % DOF_PER_NODE) / 2
         }

@@ -112,6 +112,31 @@ pub struct PitchLinkOutputs {
     pub force: f64,
 }
 
+/// The impedance control device in place of the pitch link (zero without it): FMU.md's
+/// `device.*`, `actuator.*` and `swashplate.*` outputs. Positions in m (hub Z, the horn tip's
+/// frame of reference), velocities in m/s, forces in N, energies in J since the start.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct DeviceOutputs {
+    pub actuator_position: f64,
+    pub actuator_velocity: f64,
+    pub swashplate_position: f64,
+    pub swashplate_velocity: f64,
+    /// Friction force on the controlled mass `F_f`.
+    pub friction_force: f64,
+    pub engaged: bool,
+    /// `C = x_c' (x_a' - x_c')` of seed Eq. 15, m^2/s^2.
+    pub switch_indicator: f64,
+    /// The device's force on the horn tip, positive up (hub +Z).
+    pub force_on_blade: f64,
+    /// Friction plus viscous dissipation.
+    pub dissipated_energy: f64,
+    pub friction_dissipation: f64,
+    /// Work done on the blade by the device (minus the horn's work on the device).
+    pub work_on_blade: f64,
+    /// Kinetic energy of the masses plus the springs' energy.
+    pub stored_energy: f64,
+}
+
 /// All outputs at the state's time.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct BladeOutputs {
@@ -128,6 +153,7 @@ pub struct BladeOutputs {
     pub energy: Energies,
     pub hinge: HingeOutputs,
     pub pitch_link: PitchLinkOutputs,
+    pub device: DeviceOutputs,
     /// Rotor thrust, torque, power, coefficients, inflow and sectional airloads (zero when
     /// the aerodynamics is off).
     pub aero: AeroOutputs,
@@ -375,6 +401,13 @@ impl BladeModel {
             root_pitch: drive.pitch[0],
             ..Default::default()
         };
+        if let Some((w, w_dot, _)) = self.structure.horn_motion(&self.state.q, &self.state.qd) {
+            out.horn_displacement = w;
+            out.horn_velocity = w_dot;
+            // The device's reaction on the swashplate side.
+            out.force = -self.device_force_now();
+            return out;
+        }
         let Some(link) = &self.structure.link else {
             return out;
         };
@@ -397,6 +430,32 @@ impl BladeModel {
             out.force = root_torque / arm;
         }
         out
+    }
+
+    /// The device's outputs at the state (zero without the device).
+    pub fn device_outputs(&self) -> DeviceOutputs {
+        let (Some((_, p)), Some(record)) = (&self.structure.device, &self.state.device) else {
+            return DeviceOutputs::default();
+        };
+        let s = &record.state;
+        let (w, _, _) = self
+            .structure
+            .horn_motion(&self.state.q, &self.state.qd)
+            .expect("the device");
+        DeviceOutputs {
+            actuator_position: s.x_a,
+            actuator_velocity: s.v_a,
+            swashplate_position: s.x_c,
+            swashplate_velocity: s.v_c,
+            friction_force: s.friction_force,
+            engaged: s.engaged,
+            switch_indicator: s.v_c * s.relative_velocity(),
+            force_on_blade: self.device_force_now(),
+            dissipated_energy: s.friction_dissipation + s.viscous_dissipation,
+            friction_dissipation: s.friction_dissipation,
+            work_on_blade: -s.base_work,
+            stored_energy: s.kinetic_energy(p) + s.potential_energy(p, w),
+        }
     }
 
     pub fn outputs(&self) -> BladeOutputs {
@@ -477,6 +536,7 @@ impl BladeModel {
             energy: self.energies(),
             hinge: self.hinge_outputs(),
             pitch_link,
+            device: self.device_outputs(),
             aero: self.aero_outputs(),
         }
     }

@@ -37,6 +37,8 @@ pub mod aero;
 #[cfg(test)]
 mod articulated_tests;
 pub mod banded;
+#[cfg(test)]
+mod device_coupling_tests;
 pub mod element;
 pub mod hermite;
 pub mod hub;
@@ -51,11 +53,14 @@ pub mod section;
 mod testing;
 
 pub use aero::{AeroConfig, AeroOutputs, PitchControls, SectionAero};
+pub use hub::PitchRestraint;
 pub use kinematics::{FrameMotion, RigidMotion, RotorSpeed, SpinUp};
 pub use linearize::{Linearization, Mode, ModeKind};
+pub use loads::DeviceOutputs;
 pub use loads::{BladeOutputs, STATION_COUNT};
 pub use model::{
-    BladeConfig, BladeInputs, BladeModel, BladeState, ExternalLoads, SolverSettings, StepReport,
+    BladeConfig, BladeInputs, BladeModel, BladeState, DeviceRecord, ExternalLoads, SolverSettings,
+    StepReport,
 };
 pub use section::SectionProperties;
 
@@ -86,6 +91,8 @@ pub enum BladeError {
     BadState(String),
     /// The static equilibrium could not be found.
     NoEquilibrium { omega: f64, residual: f64 },
+    /// The impedance control device in place of the pitch link could not take its step.
+    Device { time: f64, message: String },
 }
 
 impl fmt::Display for BladeError {
@@ -115,6 +122,9 @@ impl fmt::Display for BladeError {
                 )
             }
             Self::BadState(s) => write!(f, "bad blade state: {s}"),
+            Self::Device { time, message } => {
+                write!(f, "pitch-link device at t = {time} s: {message}")
+            }
             Self::NoEquilibrium { omega, residual } => write!(
                 f,
                 "no static equilibrium found at rotor speed {omega} rad/s (residual {residual:.3e})"

@@ -27,6 +27,20 @@
 //! continues bit for bit.
 //!
 //! Each communication step `[t0, t0 + H]` is split into `ceil(H / solver.step)` equal substeps.
+//!
+//! **The device in place of the pitch link** (`PitchRestraint::Device`, MODEL.md section 5):
+//! the root pitch becomes the third border unknown after flap and lag. Its row is the loads'
+//! moment about the pitch axis (the root twist row) and the device's force `F` on the horn tip
+//! does the virtual work `F dZ` on flap, lag and pitch (`Z` the tip's height). Within a substep
+//! the device in a fixed contact history is linear in the tip's end motion `(w1, w1')` (it
+//! interpolates the base by the cubic Hermite of the step's ends), so its end force is affine,
+//! `F = f0 + kw w1 + cw w1'`: three exact device steps from the start state fit it about the
+//! predictor, Newton solves the blade with it (exact Jacobian), then the device is stepped
+//! with the converged motion, locating its events; when its force differs from the fit's (an
+//! event the fit did not see) the fit is redone about the converged motion and Newton runs
+//! again. The device's state is part of the blade's ([`DeviceRecord`]). Its masses float
+//! (seed Eq. 14 grounds neither), so the device holds no static pitch: the controls set only
+//! the starting pitch, and the mean pitch is the blade's own moment balance.
 
 // Loops over several parallel per-unknown vectors read clearer with an index.
 #![allow(clippy::needless_range_loop)]
@@ -42,9 +56,10 @@ use super::hermite::Element;
 use super::hub::{ArticulatedHub, HingeAxis, HubGeometry, blade_frame};
 use super::kinematics::{FrameMotion, RigidMotion, RotorSpeed};
 use super::loads::STATION_COUNT;
-use super::pitch_link::{Coordinate, PitchLinkGeometry};
+use super::pitch_link::{Coordinate, HornHeightJet, PitchLinkGeometry};
 use super::scalar::{Dual, Over, Real};
 use super::section::SectionProperties;
+use crate::device::{BaseMotion, Device, DeviceParameters, DeviceState};
 use serde::{Deserialize, Serialize};
 
 /// Unknowns per node: `[u, u', v, v', w, w', phi, phi']`.
@@ -62,6 +77,9 @@ const DT_REUSE_TOLERANCE: f64 = 1e-9;
 const BREAKPOINT_SNAP: f64 = 1e-6;
 /// Default tip-to-root element length ratio.
 pub const DEFAULT_MESH_GRADING: f64 = 8.0;
+/// How many times a step refits the device's force model when the device's exact step finds
+/// a contact history other than the fit's (an event the fit did not see).
+const MAX_DEVICE_REFITS: usize = 2;
 /// Standard gravity, m/s^2: the force scale of the Newton tolerance (`m R g`).
 pub const STANDARD_GRAVITY: f64 = 9.80665;
 
@@ -275,6 +293,8 @@ pub struct StepReport {
     pub halvings: usize,
     pub newton_iterations: usize,
     pub tangent_refreshes: usize,
+    /// Refits of the device's force model (a contact event moved it within a substep).
+    pub device_refits: usize,
 }
 
 /// The state the iteration matrix was built from.
@@ -304,6 +324,78 @@ pub struct BladeState {
     pub anchor: Option<TangentAnchor>,
     /// Uniform inflow ratio lambda (the dynamic-inflow state; 0 without aerodynamics).
     pub inflow: f64,
+    /// The impedance control device in place of the pitch link (None otherwise).
+    pub device: Option<DeviceRecord>,
+}
+
+/// The state of the device at the horn tip, as the blade's state carries it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DeviceRecord {
+    pub state: DeviceState,
+    /// Where the device's grid of internal steps is anchored (its start time), s.
+    pub grid_origin: f64,
+}
+
+/// Values of a [`DeviceRecord`] in [`BladeState::to_vec`], with the device force model of the
+/// tangent anchor's drive (3).
+const DEVICE_LEN: usize = 16;
+
+impl DeviceRecord {
+    fn to(&self, anchor_force: [f64; 3], out: &mut Vec<f64>) {
+        let s = &self.state;
+        let flag = |b: bool| if b { 1.0 } else { 0.0 };
+        out.extend_from_slice(&[
+            s.x_a,
+            s.v_a,
+            s.x_c,
+            s.v_c,
+            flag(s.engaged),
+            flag(s.sticking),
+            f64::from(s.slip_direction),
+            s.time_in_contact_state,
+            s.friction_force,
+            s.friction_dissipation,
+            s.viscous_dissipation,
+            s.base_work,
+            self.grid_origin,
+        ]);
+        out.extend_from_slice(&anchor_force);
+    }
+
+    fn from(v: &[f64]) -> Result<(Self, [f64; 3]), BladeError> {
+        let flag = |x: f64| match x {
+            0.0 => Ok(false),
+            1.0 => Ok(true),
+            _ => Err(BladeError::BadState(format!("device flag {x}"))),
+        };
+        let slip = match v[6] {
+            -1.0 => -1,
+            0.0 => 0,
+            1.0 => 1,
+            x => return Err(BladeError::BadState(format!("device slip direction {x}"))),
+        };
+        let state = DeviceState {
+            x_a: v[0],
+            v_a: v[1],
+            x_c: v[2],
+            v_c: v[3],
+            engaged: flag(v[4])?,
+            sticking: flag(v[5])?,
+            slip_direction: slip,
+            time_in_contact_state: v[7],
+            friction_force: v[8],
+            friction_dissipation: v[9],
+            viscous_dissipation: v[10],
+            base_work: v[11],
+        };
+        Ok((
+            Self {
+                state,
+                grid_origin: v[12],
+            },
+            [v[13], v[14], v[15]],
+        ))
+    }
 }
 
 /// The gradient and Hessian of the root pitch a rigid pitch link holds in the hinge angles
@@ -342,6 +434,7 @@ fn drive_from(s: &[f64], pitch: [f64; 3], downwash: f64) -> Drive {
         pitch,
         downwash,
         up: a(17),
+        device_force: [0.0; 3],
     }
 }
 
@@ -358,11 +451,13 @@ impl BladeState {
             newton_theta: 0.0,
             anchor: None,
             inflow: 0.0,
+            device: None,
         }
     }
 
     /// Flat layout: `[n, t, psi, eta, theta, has_anchor, q, q', q'', a,
-    /// (dt, frame(23), pitch(3), downwash, q, q', q'') if has_anchor, inflow]`.
+    /// (dt, frame(23), pitch(3), downwash, q, q', q'') if has_anchor, inflow,
+    /// (device state (12), grid origin, anchor's device force model (3)) with the device]`.
     pub fn to_vec(&self) -> Vec<f64> {
         let n = self.q.len();
         let mut v = Vec::with_capacity(7 + 7 * n + 20);
@@ -388,6 +483,13 @@ impl BladeState {
             v.extend_from_slice(&a.qdd);
         }
         v.push(self.inflow);
+        if let Some(d) = &self.device {
+            let force = self
+                .anchor
+                .as_ref()
+                .map_or([0.0; 3], |a| a.drive.device_force);
+            d.to(force, &mut v);
+        }
         v
     }
 
@@ -404,23 +506,34 @@ impl BladeState {
             } else {
                 0
             };
-        if s.len() != len || s.iter().any(|x| !x.is_finite()) {
+        let with_device = s.len() == len + DEVICE_LEN;
+        if !(s.len() == len || with_device) || s.iter().any(|x| !x.is_finite()) {
             return Err(BladeError::BadState(format!(
-                "expected {len} finite values, got {}",
+                "expected {len} finite values ({} with the device), got {}",
+                len + DEVICE_LEN,
                 s.len()
             )));
         }
+        let device = if with_device {
+            Some(DeviceRecord::from(&s[len..])?)
+        } else {
+            None
+        };
         let part = |k: usize| s[6 + k * n..6 + (k + 1) * n].to_vec();
         let anchor = if has_anchor {
             let b = 6 + 4 * n;
             let a = b + 1 + FRAME_LEN + 4;
+            let mut drive = drive_from(
+                &s[b + 1..b + 1 + FRAME_LEN],
+                [s[a - 4], s[a - 3], s[a - 2]],
+                s[a - 1],
+            );
+            if let Some((_, force)) = device {
+                drive.device_force = force;
+            }
             Some(TangentAnchor {
                 dt: s[b],
-                drive: drive_from(
-                    &s[b + 1..b + 1 + FRAME_LEN],
-                    [s[a - 4], s[a - 3], s[a - 2]],
-                    s[a - 1],
-                ),
+                drive,
                 q: s[a..a + n].to_vec(),
                 qd: s[a + n..a + 2 * n].to_vec(),
                 qdd: s[a + 2 * n..a + 3 * n].to_vec(),
@@ -439,6 +552,7 @@ impl BladeState {
             accel_aux: part(3),
             anchor,
             inflow: s[len - 1],
+            device: device.map(|(d, _)| d),
         })
     }
 }
@@ -457,6 +571,9 @@ pub struct Structure {
     pub hub: Option<(ArticulatedHub, HubGeometry)>,
     /// The rigid pitch link of the articulated hub (None: the root pitch is the controls').
     pub link: Option<PitchLinkGeometry>,
+    /// The impedance control device in place of the link: the horn's geometry and the device's
+    /// parameters. The root pitch is then the third border unknown, after flap and lag.
+    pub device: Option<(PitchLinkGeometry, DeviceParameters)>,
     pub fixed: Vec<bool>,
     pub length: f64,
     /// Radial distance of the root from the shaft at zero hinge angles, m.
@@ -504,7 +621,12 @@ impl Structure {
         let hub = config
             .articulated
             .map(|h| (h, h.geometry(config.root_offset)));
-        let hinge_dofs = if hub.is_some() { 2 } else { 0 };
+        let device = hub.and_then(|(h, _)| h.pitch_device());
+        let hinge_dofs = match (&hub, &device) {
+            (None, _) => 0,
+            (Some(_), None) => 2,
+            (Some(_), Some(_)) => 3,
+        };
         let ndof = element_dofs + hinge_dofs;
         let mut fixed = vec![false; ndof];
         if let Some((h, _)) = &hub {
@@ -542,6 +664,7 @@ impl Structure {
             element_dofs,
             hinge_dofs,
             link: hub.and_then(|(h, _)| h.pitch_link()),
+            device,
             hub,
             fixed,
             length: config.length,
@@ -659,6 +782,7 @@ impl Structure {
             pitch,
             downwash: 0.0,
             up: [0.0, 0.0, 1.0],
+            device_force: [0.0; 3],
         };
         if self.hub.is_some() {
             let z = vec![0.0; self.ndof];
@@ -667,7 +791,8 @@ impl Structure {
         d
     }
 
-    /// The hinge angle, rate and acceleration of hinge `k` (0 flap, 1 lag) in the unknowns.
+    /// The hinge angle, rate and acceleration of hinge `k` (0 flap, 1 lag; 2 the root pitch
+    /// with the device) in the unknowns.
     #[inline]
     fn hinge_of<T: Real>(&self, q: &[T], qd: &[T], qdd: &[T], k: usize) -> [T; 3] {
         let i = self.element_dofs + k;
@@ -704,6 +829,24 @@ impl Structure {
             );
             drive.pitch = pitch;
         }
+        if self.device.is_some() {
+            drive.pitch = self.hinge_of(q, qd, qdd, 2);
+        }
+    }
+
+    /// The unknown of the root pitch (with the device in place of the link).
+    pub fn pitch_dof(&self) -> Option<usize> {
+        self.device.as_ref().map(|_| self.element_dofs + 2)
+    }
+
+    /// The horn tip's height `w` (m), its rate `w'` (m/s) and the height's jet at the hinge and
+    /// pitch motion of `q`, `qd` (with the device; the device's base `w_bl`).
+    pub fn horn_motion(&self, q: &[f64], qd: &[f64]) -> Option<(f64, f64, HornHeightJet)> {
+        let (g, _) = self.device.as_ref()?;
+        let i = self.element_dofs;
+        let jet = g.horn_height_jet(q[i], q[i + 1], q[i + 2]);
+        let rate = (0..3).map(|k| jet.gradient[k] * qd[i + k]).sum();
+        Some((jet.height, rate, jet))
     }
 
     /// The root pitch (angle, rate, acceleration) the rigid pitch link holds at the hinge
@@ -767,13 +910,16 @@ impl Structure {
 
     /// The frame the elements see: the drive's (hingeless hub), or the articulated hub's at
     /// the hinge motion `beta`, `zeta` (angle, rate, acceleration) in the unknowns' scalar.
-    fn frame<F: Real>(&self, drive: &Drive, beta: [F; 3], zeta: [F; 3]) -> Frame<F> {
+    /// With the device the root pitch is `theta` (else unused).
+    fn frame<F: Real>(&self, drive: &Drive, beta: [F; 3], zeta: [F; 3], theta: [F; 3]) -> Frame<F> {
         let Some((_, geometry)) = &self.hub else {
             return Frame::of(drive);
         };
         let b = blade_frame(geometry, drive.rotor[0], drive.rotor[1], beta, zeta);
         let pitch = if self.link.is_some() {
             self.link_pitch(drive.controls, beta, zeta).0
+        } else if self.device.is_some() {
+            theta
         } else {
             drive.pitch.map(F::cst)
         };
@@ -840,7 +986,12 @@ impl Structure {
         } else {
             ([0.0; 3], [0.0; 3])
         };
-        let frame = self.frame(drive, beta, zeta);
+        let theta = if self.device.is_some() {
+            self.hinge_of(q, qd, qdd, 2)
+        } else {
+            [0.0; 3]
+        };
+        let frame = self.frame(drive, beta, zeta, theta);
         let lambda = self.aero.map_or(0.0, |p| p.inflow_ratio(drive));
         let mut fe = [0.0; 16];
         let mut hinge = [0.0; 2];
@@ -881,6 +1032,18 @@ impl Structure {
                 out[self.element_dofs + k] =
                     hinge[k] + ks * angle[0] + cs * angle[1] + gradient[k] * root_torque;
             }
+            if let Some((w, w_dot, jet)) = self.horn_motion(q, qd) {
+                // The root pitch's row: the loads' moment about the pitch axis (the root twist
+                // row, a reaction while the other twist rows balance), and the device's force
+                // F on the horn tip does the virtual work F dZ on flap, lag and pitch.
+                let [f0, kw, cw] = drive.device_force;
+                let force = f0 + kw * w + cw * w_dot;
+                let i = self.element_dofs;
+                out[i + 2] = root_torque;
+                for k in 0..3 {
+                    out[i + k] -= force * jet.gradient[k];
+                }
+            }
         }
     }
 
@@ -900,6 +1063,10 @@ impl Structure {
             self.assemble_jacobian::<16, f64>(&frame, drive, q, qd, qdd, coef, &mut sink);
             return;
         }
+        if self.device.is_some() {
+            self.device_jacobian(drive, q, qd, qdd, coef, sink);
+            return;
+        }
         // The hinge angles are seeds 16 and 17 of every element's dual numbers.
         let seed = |k: usize| -> [Dual<18>; 3] {
             let [a, ad, add] = self.hinge_of(q, qd, qdd, k);
@@ -909,7 +1076,7 @@ impl Structure {
                 Dual::seeded(add, 16 + k, coef[2]),
             ]
         };
-        let frame = self.frame(drive, seed(0), seed(1));
+        let frame = self.frame(drive, seed(0), seed(1), [Dual::cst(0.0); 3]);
         let root_torque =
             self.assemble_jacobian::<18, Dual<18>>(&frame, drive, q, qd, qdd, coef, &mut sink);
         if self.link.is_some() {
@@ -945,8 +1112,57 @@ impl Structure {
         }
     }
 
+    /// [`jacobian`](Self::jacobian) with the device in place of the link: the hinge angles and
+    /// the root pitch are seeds 16, 17 and 18 of the elements' dual numbers.
+    fn device_jacobian(
+        &self,
+        drive: &Drive,
+        q: &[f64],
+        qd: &[f64],
+        qdd: &[f64],
+        coef: [f64; 3],
+        mut sink: impl FnMut(usize, usize, f64),
+    ) {
+        let seed = |k: usize| -> [Dual<19>; 3] {
+            let [a, ad, add] = self.hinge_of(q, qd, qdd, k);
+            [
+                Dual::seeded(a, 16 + k, coef[0]),
+                Dual::seeded(ad, 16 + k, coef[1]),
+                Dual::seeded(add, 16 + k, coef[2]),
+            ]
+        };
+        let frame = self.frame(drive, seed(0), seed(1), seed(2));
+        let root_torque =
+            self.assemble_jacobian::<19, Dual<19>>(&frame, drive, q, qd, qdd, coef, &mut sink);
+        let i = self.element_dofs;
+        for (j, d) in root_torque.d.iter().enumerate() {
+            if *d != 0.0 {
+                let col = if j < 16 { j } else { i + j - 16 };
+                sink(i + 2, col, *d);
+            }
+        }
+        // d/dq_l (-F Z_k), F = f0 + kw Z + cw Z_m q'_m: -F_l Z_k - F Z_kl, with
+        // F_l = kw Z_l + cw Z_lm q'_m (through q) and cw Z_l (through q').
+        let (w, w_dot, jet) = self.horn_motion(q, qd).expect("the device");
+        let [f0, kw, cw] = drive.device_force;
+        let force = f0 + kw * w + cw * w_dot;
+        let (g, h) = (jet.gradient, jet.hessian);
+        for k in 0..3 {
+            for l in 0..3 {
+                let rate_l: f64 = (0..3).map(|m| h[l][m] * qd[i + m]).sum();
+                let by_q = -(kw * g[l] + cw * rate_l) * g[k] - force * h[k][l];
+                let by_qd = -cw * g[l] * g[k];
+                sink(i + k, i + l, coef[0] * by_q + coef[1] * by_qd);
+            }
+        }
+        for k in 0..2 {
+            let (ks, cs) = self.hinge_spring(k);
+            sink(i + k, i + k, coef[0] * ks + coef[1] * cs);
+        }
+    }
+
     /// The elements' part of [`jacobian`](Self::jacobian): seeds 0..16 are the element's
-    /// unknowns, 16 and 17 (when `N = 18`) the hinge angles.
+    /// unknowns, 16 and 17 (when `N >= 18`) the hinge angles, 18 (`N = 19`) the root pitch.
     #[allow(clippy::too_many_arguments)]
     fn assemble_jacobian<const N: usize, F: Real>(
         &self,
@@ -1042,6 +1258,7 @@ impl Structure {
             out,
         );
         if !(any(&loads.station_flap) || any(&loads.station_lag) || any(&loads.station_pitch)) {
+            // The root twist row holds no load here, nor then the root pitch's.
             return;
         }
         for (e, el) in self.elements.iter().enumerate() {
@@ -1059,6 +1276,11 @@ impl Structure {
                     }
                 }
             }
+        }
+        if let Some(i) = self.pitch_dof() {
+            // The root pitch turns every section as a uniform twist would: its generalized
+            // load is the root twist row's (the others balance their own).
+            out[i] = out[ROOT_TWIST_ROW];
         }
     }
 
@@ -1260,6 +1482,44 @@ pub struct BladeModel {
     iteration_diag: Vec<f64>,
     refreshes: usize,
     halvings: usize,
+    /// The device's integrator (with the device in place of the link) and the origin of its
+    /// grid; the device's state lives in `state.device`.
+    device: Option<(Device, f64)>,
+    device_refits: usize,
+}
+
+/// The horn tip's height over a substep `[t0, t1]` as the device sees it: the cubic Hermite
+/// interpolant of its values and rates at the ends (the device interpolates the same way
+/// between the ends of its internal steps, so a cut step sees the same cubic).
+struct HornBase {
+    t0: f64,
+    t1: f64,
+    start: (f64, f64),
+    end: (f64, f64),
+}
+
+impl BaseMotion for HornBase {
+    fn at(&self, t: f64) -> (f64, f64) {
+        let h = self.t1 - self.t0;
+        let snap = 1e-12 * h;
+        if t <= self.t0 + snap {
+            return self.start;
+        }
+        if t >= self.t1 - snap {
+            return self.end;
+        }
+        let x = (t - self.t0) / h;
+        let ((w0, v0), (w1, v1)) = (self.start, self.end);
+        let (x2, x3) = (x * x, x * x * x);
+        let w = (2.0 * x3 - 3.0 * x2 + 1.0) * w0
+            + (x3 - 2.0 * x2 + x) * h * v0
+            + (3.0 * x2 - 2.0 * x3) * w1
+            + (x3 - x2) * h * v1;
+        let v = (6.0 * x2 - 6.0 * x) * (w0 - w1) / h
+            + (3.0 * x2 - 4.0 * x + 1.0) * v0
+            + (3.0 * x2 - 2.0 * x) * v1;
+        (w, v)
+    }
 }
 
 impl BladeModel {
@@ -1323,6 +1583,8 @@ impl BladeModel {
             f_ext: vec![0.0; n],
             refreshes: 0,
             halvings: 0,
+            device: None,
+            device_refits: 0,
         })
     }
 
@@ -1380,6 +1642,23 @@ impl BladeModel {
         if !ok {
             return Err(BladeError::BadState(format!("expected {n} unknowns")));
         }
+        match (&self.structure.device, &state.device) {
+            (None, None) => {}
+            (Some((_, p)), Some(record)) => {
+                let origin = record.grid_origin;
+                if self.device.as_ref().is_none_or(|(_, o)| *o != origin) {
+                    let engine = Device::new(*p, origin, &|_: f64| (0.0, 0.0))
+                        .map_err(|e| BladeError::BadState(e.to_string()))?;
+                    self.device = Some((engine, origin));
+                }
+            }
+            _ => {
+                return Err(BladeError::BadState(
+                    "a pitch-link device state for a blade without one, or none for one with it"
+                        .into(),
+                ));
+            }
+        }
         self.state = state;
         Ok(())
     }
@@ -1429,7 +1708,66 @@ impl BladeModel {
         // recompute it at each iterate's).
         let st = &self.state;
         self.structure.at_hinges(&mut d, &st.q, &st.qd, &st.qdd);
+        if self.structure.device.is_some() {
+            d.device_force = [self.device_force_now(), 0.0, 0.0];
+        }
         d
+    }
+
+    /// The device's force on the horn tip at the state (N, hub +Z; 0 without the device).
+    pub fn device_force_now(&self) -> f64 {
+        let (Some((_, p)), Some(record)) = (&self.structure.device, &self.state.device) else {
+            return 0.0;
+        };
+        let (w, w_dot, _) = self
+            .structure
+            .horn_motion(&self.state.q, &self.state.qd)
+            .expect("the device");
+        record.state.force_on_blade(p, w, w_dot)
+    }
+
+    /// The device's state and its force on the horn at the end of the substep from the state's
+    /// time to `t1` with the horn tip moving from `start` to `end` (`(w, w')`, m and m/s); the
+    /// device's own state is left as it was.
+    fn device_response(
+        &mut self,
+        t1: f64,
+        start: (f64, f64),
+        end: (f64, f64),
+    ) -> Result<(DeviceState, f64), BladeError> {
+        let t0 = self.state.time;
+        let record = self.state.device.expect("the device's state");
+        let (engine, _) = self.device.as_mut().expect("the device");
+        engine.set_state(record.state);
+        let base = HornBase { t0, t1, start, end };
+        engine
+            .step(t0, t1 - t0, self.config.solver.step, &base)
+            .map_err(|e| BladeError::Device {
+                time: t0,
+                message: e.to_string(),
+            })?;
+        let after = *engine.state();
+        Ok((after, engine.force_on_blade(end.0, end.1)))
+    }
+
+    /// The device's end-of-substep force as an affine function of the horn tip's end motion,
+    /// `[f0, kw, cw]` (`F = f0 + kw w1 + cw w1'`), about the guess `guess`: in a fixed contact
+    /// history the device is linear in the base, so three exact steps give the map.
+    fn device_fit(
+        &mut self,
+        t1: f64,
+        start: (f64, f64),
+        guess: (f64, f64),
+    ) -> Result<[f64; 3], BladeError> {
+        let (g, _) = self.structure.device.expect("the device");
+        let dw = 1e-6 * g.horn_length;
+        let dv = dw / (t1 - self.state.time);
+        let (_, f) = self.device_response(t1, start, guess)?;
+        let (_, fw) = self.device_response(t1, start, (guess.0 + dw, guess.1))?;
+        let (_, fv) = self.device_response(t1, start, (guess.0, guess.1 + dv))?;
+        let kw = (fw - f) / dw;
+        let cw = (fv - f) / dv;
+        Ok([f - kw * guess.0 - cw * guess.1, kw, cw])
     }
 
     /// The hinge angles, rates and moments (spring and damper) at the state (zero for the
@@ -1479,6 +1817,12 @@ impl BladeModel {
         self.state.time = t0;
         self.state.azimuth = self.azimuth_at(inputs, t0);
         self.controls = self.next_controls;
+        if let Some(i) = self.structure.pitch_dof() {
+            // The root pitch starts at the controls' (the device has no pitch of its own).
+            let c = self.drive_now(inputs).controls;
+            self.state.q[i] = c[0];
+            self.state.qd[i] = c[1];
+        }
         // The quasi-steady inflow of the blade's initial motion.
         let drive = self.drive_now(inputs);
         self.state.inflow = self
@@ -1510,6 +1854,11 @@ impl BladeModel {
         self.structure
             .external_forces(&inputs.loads, &mut self.f_ext);
         let mut q = vec![0.0; n];
+        if let Some(i) = self.structure.pitch_dof() {
+            // From the controls' pitch; the floating device holds no static pitch, so the
+            // equilibrium's is the blade's own moment balance.
+            q[i] = drive(0.0).controls[0];
+        }
         let lambda = self.structure.solve_trim(
             drive,
             &self.f_ext,
@@ -1522,8 +1871,26 @@ impl BladeModel {
         self.consistent_start(inputs)
     }
 
-    fn consistent_start(&mut self, inputs: &BladeInputs) -> Result<(), BladeError> {
+    pub(crate) fn consistent_start(&mut self, inputs: &BladeInputs) -> Result<(), BladeError> {
         let n = self.structure.ndof;
+        if let (Some((_, p)), None) = (&self.structure.device, &self.state.device) {
+            // At rest relative to the horn tip: the device starts unloaded.
+            let (w, w_dot, _) = self
+                .structure
+                .horn_motion(&self.state.q, &self.state.qd)
+                .expect("the device");
+            let t0 = self.state.time;
+            let engine =
+                Device::new(*p, t0, &move |_: f64| (w, w_dot)).map_err(|e| BladeError::Device {
+                    time: t0,
+                    message: e.to_string(),
+                })?;
+            self.state.device = Some(DeviceRecord {
+                state: *engine.state(),
+                grid_origin: t0,
+            });
+            self.device = Some((engine, t0));
+        }
         self.inputs = *inputs;
         self.structure
             .external_forces(&inputs.loads, &mut self.f_ext);
@@ -1595,6 +1962,7 @@ impl BladeModel {
         };
         let start_refreshes = self.refreshes;
         let start_halvings = self.halvings;
+        let start_refits = self.device_refits;
         let breakpoint = self.schedule_breakpoint();
         for i in 0..n_sub {
             let t1 = if i + 1 == n_sub {
@@ -1612,6 +1980,7 @@ impl BladeModel {
         }
         report.tangent_refreshes = self.refreshes - start_refreshes;
         report.halvings = self.halvings - start_halvings;
+        report.device_refits = self.device_refits - start_refits;
         Ok(report)
     }
 
@@ -1820,7 +2189,11 @@ impl BladeModel {
             }
         };
         let lambda1 = self.next_inflow(&inputs, dt, t_start);
-        let drive = self.drive_at(psi1, w1, wd1, &inputs, &self.controls, lambda1);
+        let mut drive = self.drive_at(psi1, w1, wd1, &inputs, &self.controls, lambda1);
+        let device_start = self
+            .structure
+            .horn_motion(&self.state.q, &self.state.qd)
+            .map(|(w, w_dot, _)| (w, w_dot));
         let hh = self.structure.hh_factor(psi1);
         let GenAlpha {
             am,
@@ -1854,6 +2227,15 @@ impl BladeModel {
                     w.qd[i] = s.qd[i] + dt * ((1.0 - gamma) * s.accel_aux[i] + gamma * a1);
                 }
             }
+            if let Some(start) = device_start {
+                // The device's force as an affine function of the horn's end motion, fitted
+                // about the predictor's.
+                let (w, w_dot, _) = self
+                    .structure
+                    .horn_motion(&self.work.q, &self.work.qd)
+                    .expect("the device");
+                drive.device_force = self.device_fit(t1, start, (w, w_dot))?;
+            }
             if (needs_refresh && attempt == 0) || attempt == 1 {
                 let anchor = TangentAnchor {
                     q: self.work.q.clone(),
@@ -1873,6 +2255,10 @@ impl BladeModel {
             }
             match self.newton(&drive, hh, dt, t1) {
                 Ok(k) => {
+                    let k = match device_start {
+                        Some(start) => k + self.settle_device(&mut drive, start, hh, dt, t1)?,
+                        None => k,
+                    };
                     let s = &mut self.state;
                     let w = &self.work;
                     for i in 0..n {
@@ -1896,6 +2282,52 @@ impl BladeModel {
             }
         }
         unreachable!("the second attempt returns")
+    }
+
+    /// After Newton converged with the device's fitted force: steps the device exactly with the
+    /// converged horn motion (locating its contact events) and, while its force differs from
+    /// the fit's by more than a tenth of the Newton tolerance (an event the fit did not see),
+    /// refits about the converged motion and iterates again (at most [`MAX_DEVICE_REFITS`]
+    /// times). Stores the device's new state; returns the extra Newton iterations.
+    fn settle_device(
+        &mut self,
+        drive: &mut Drive,
+        start: (f64, f64),
+        hh: f64,
+        dt: f64,
+        t1: f64,
+    ) -> Result<usize, BladeError> {
+        let mut iterations = 0;
+        let mut refits = 0;
+        let st = &self.structure;
+        let tol_moment = 0.1
+            * self.config.solver.newton_tolerance
+            * st.sc.m
+            * st.length
+            * STANDARD_GRAVITY
+            * st.length;
+        loop {
+            let (w, w_dot, jet) = self
+                .structure
+                .horn_motion(&self.work.q, &self.work.qd)
+                .expect("the device");
+            let (after, force) = self.device_response(t1, start, (w, w_dot))?;
+            let [f0, kw, cw] = drive.device_force;
+            let arm = jet.gradient.iter().fold(0.0f64, |a, g| a.max(g.abs()));
+            let mismatch = (force - (f0 + kw * w + cw * w_dot)).abs() * arm;
+            if mismatch <= tol_moment || refits == MAX_DEVICE_REFITS {
+                self.state
+                    .device
+                    .as_mut()
+                    .expect("the device's state")
+                    .state = after;
+                return Ok(iterations);
+            }
+            refits += 1;
+            self.device_refits += 1;
+            drive.device_force = self.device_fit(t1, start, (w, w_dot))?;
+            iterations += self.newton(drive, hh, dt, t1)?;
+        }
     }
 
     /// The inflow ratio at the end of a substep of `dt` from the state: the dynamic inflow

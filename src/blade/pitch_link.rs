@@ -142,6 +142,17 @@ pub struct PitchSolution {
     pub hessian: Matrix3<f64>,
 }
 
+/// The horn tip's height and its partial derivatives in `q = (beta, zeta, theta)`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HornHeightJet {
+    /// `Z`, m.
+    pub height: f64,
+    /// `dZ/dq_j`, m/rad.
+    pub gradient: [f64; 3],
+    /// `d2Z / dq_i dq_j`, m/rad^2.
+    pub hessian: [[f64; 3]; 3],
+}
+
 /// The horn tip and its partial derivatives in `q = (beta, zeta, theta)`.
 struct HornJet {
     position: Vector3<f64>,
@@ -233,6 +244,22 @@ impl PitchLinkGeometry {
     /// `zeta` and pitch `theta` (rad).
     pub fn horn_point(&self, beta: f64, zeta: f64, theta: f64) -> Vector3<f64> {
         self.jet(beta, zeta, theta).position
+    }
+
+    /// The horn tip's height `Z` (hub Z, m) at flap `beta`, lag `zeta` and pitch `theta` (rad),
+    /// its gradient `dZ/d(beta, zeta, theta)` (m/rad) and Hessian (m/rad^2): the virtual work of
+    /// a vertical force on the horn tip (the device's) on the hinge angles and the root pitch.
+    pub fn horn_height_jet(&self, beta: f64, zeta: f64, theta: f64) -> HornHeightJet {
+        let jet = self.jet(beta, zeta, theta);
+        HornHeightJet {
+            height: jet.position.z,
+            gradient: [
+                jet.gradient[(2, 0)],
+                jet.gradient[(2, 1)],
+                jet.gradient[(2, 2)],
+            ],
+            hessian: std::array::from_fn(|i| std::array::from_fn(|j| jet.hessian[i][j].z)),
+        }
     }
 
     /// The horn tip's motion from the hinge angles and their rates and accelerations:

@@ -1018,6 +1018,7 @@ fn config(values: &Values, r: &Refs) -> BladeConfig {
                 damping: v(r.lag_damper),
                 locked: false,
             },
+            pitch_restraint: Default::default(),
         }),
         gravity: v(r.gravity),
         solver: SolverSettings {
