@@ -1,7 +1,10 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RotorBlade" guid="{a08cfe22-dfb1-9dbe-55fe-c67827863434}" description="Rotating elastic helicopter blade: nonlinear flap-lag-torsion-extension (Hodges-Dowell), finite elements, generalized-alpha" generationTool="RotorBlade fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RotorBlade" guid="{79bf9a1e-8128-7a1f-9ddd-714014e8993c}" description="Rotating elastic helicopter blade: nonlinear flap-lag-torsion-extension (Hodges-Dowell), finite elements, generalized-alpha" generationTool="RotorBlade fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RotorBlade" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
     <Unit name="m">
       <BaseUnit m="1"/>
     </Unit>
@@ -22,6 +25,9 @@
     </Unit>
     <Unit name="N/m">
       <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
     </Unit>
     <Unit name="N.m">
       <BaseUnit kg="1" m="2" s="-2"/>
@@ -53,6 +59,9 @@
     <Unit name="m2">
       <BaseUnit m="2"/>
     </Unit>
+    <Unit name="m2/s2">
+      <BaseUnit m="2" s="-2"/>
+    </Unit>
     <Unit name="rad">
       <BaseUnit rad="1"/>
     </Unit>
@@ -80,6 +89,19 @@
       <Enumeration>
         <Item name="hingeless" value="1" description="The blade clamped at hub.blade_root_offset from the shaft (cantilever root)"/>
         <Item name="articulated" value="2" description="Flap hinge at hub.flap_hinge_offset, lag hinge hub.lag_hinge_offset further out, the blade root hub.pitch_link_offset + hub.blade_root_offset beyond it (seed Table 1)"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="PitchLinkType">
+      <Enumeration>
+        <Item name="rigid" value="1" description="A rigid pitch link at the pitch horn's tip holds the root pitch (the classical blade)"/>
+        <Item name="device" value="2" description="The impedance control device (device.*) in place of the link: the root pitch is an unknown held by the device's springs, its swashplate on the support spring device.support_stiffness"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="DeviceMode">
+      <Enumeration>
+        <Item name="unlocked" value="1" description="The friction contact never engages: three-body motion"/>
+        <Item name="locked" value="2" description="The contact is always engaged: two-body motion while it sticks"/>
+        <Item name="switched" value="3" description="The state-switch law of seed Eq. 15 engages and releases the contact"/>
       </Enumeration>
     </SimpleType>
     <SimpleType name="RotorSpeedMode">
@@ -201,900 +223,960 @@
     <ScalarVariable name="hub.lag_damper" valueReference="28" description="Lag damper about the lag hinge (articulated hub; 0: none)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="0" max="1e9" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="environment.gravity" valueReference="29" description="Gravity along the hub's -Z axis (0: off, the default)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="device.pitch_link" valueReference="29" description="What holds the pitch horn's tip (articulated hub): a rigid pitch link, or the impedance control device" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="PitchLinkType" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="device.mode" valueReference="30" description="Friction contact mode: unlocked, locked or switched (state-switch law)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="DeviceMode" start="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="device.actuating_mass" valueReference="31" description="Actuating mass m_a (seed Eq. 14); must be &gt; 0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="0.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="device.controlled_mass" valueReference="32" description="Controlled mass m_c, the swashplate's share (seed Eq. 14); must be &gt; 0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="device.k1" valueReference="33" description="Spring k1 from the pitch horn to the controlled mass (swashplate); must be &gt; 0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0" start="120000"/>
+    </ScalarVariable>
+    <ScalarVariable name="device.k2" valueReference="34" description="Spring k2 from the pitch horn to the actuating mass; must be &gt; 0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0" start="2200000"/>
+    </ScalarVariable>
+    <ScalarVariable name="device.c1" valueReference="35" description="Viscous damper c1 beside k1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="10"/>
+    </ScalarVariable>
+    <ScalarVariable name="device.c2" valueReference="36" description="Viscous damper c2 beside k2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="20"/>
+    </ScalarVariable>
+    <ScalarVariable name="device.friction_capacity" valueReference="37" description="Friction capacity F_max = mu N of the piezo-clamped contact" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0" start="200"/>
+    </ScalarVariable>
+    <ScalarVariable name="device.min_dwell" valueReference="38" description="Minimum time between two switches of the state-switch law (anti-chattering)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" start="1e-4"/>
+    </ScalarVariable>
+    <ScalarVariable name="device.support_stiffness" valueReference="39" description="Support spring k_s from the controlled mass (swashplate) to the frame, the servo stiffness; rest at swashplate.position = 0 (0: none, the seed's floating swashplate)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="device.support_damping" valueReference="40" description="Viscous damper c_s beside the support spring" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="environment.gravity" valueReference="41" description="Gravity along the hub's -Z axis (0: off, the default)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0" max="999" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor.speed_mode" valueReference="30" description="Source of the rotor speed: the built-in start-up schedule or the inputs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rotor.speed_mode" valueReference="42" description="Source of the rotor speed: the built-in start-up schedule or the inputs" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="RotorSpeedMode" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor.spinup_acceleration" valueReference="31" description="Angular acceleration of the start-up schedule (seed: 20.6 rad/s^2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rotor.spinup_acceleration" valueReference="43" description="Angular acceleration of the start-up schedule (seed: 20.6 rad/s^2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" min="-10000" max="10000" start="20.6"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor.spinup_duration" valueReference="32" description="Duration of the start-up; constant speed afterwards (seed: 10 s)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rotor.spinup_duration" valueReference="44" description="Duration of the start-up; constant speed afterwards (seed: 10 s)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" start="10"/>
     </ScalarVariable>
-    <ScalarVariable name="initial.state" valueReference="33" description="How the blade starts: undeformed at rest, or in the static equilibrium at the start speed" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="initial.state" valueReference="45" description="How the blade starts: undeformed at rest, or in the static equilibrium at the start speed" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="InitialState" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.step" valueReference="34" description="Largest internal time step of the generalized-alpha integrator (seed: 1 ms)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.step" valueReference="46" description="Largest internal time step of the generalized-alpha integrator (seed: 1 ms)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="1e-7" max="0.1" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.rho_inf" valueReference="35" description="Spectral radius at infinite frequency of the generalized-alpha scheme (1: no numerical damping)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.rho_inf" valueReference="47" description="Spectral radius at infinite frequency of the generalized-alpha scheme (1: no numerical damping)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.9"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.newton_tolerance" valueReference="36" description="Newton tolerance as a fraction of the blade's weight m R g" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.newton_tolerance" valueReference="48" description="Newton tolerance as a fraction of the blade's weight m R g" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-12" max="0.5" start="1e-4"/>
     </ScalarVariable>
-    <ScalarVariable name="modes.rotor_speed" valueReference="37" description="Rotor speed at which the mode[k] frequencies and damping ratios are computed (linearization about the static equilibrium at the start's collective, with the aerodynamics when on)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="modes.rotor_speed" valueReference="49" description="Rotor speed at which the mode[k] frequencies and damping ratios are computed (linearization about the static equilibrium at the start's collective, with the aerodynamics when on)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0" max="10000" start="206"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].frequency" valueReference="38" description="Damped natural frequency of mode 1 at modes.rotor_speed (rotating frame)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].frequency" valueReference="50" description="Damped natural frequency of mode 1 at modes.rotor_speed (rotating frame)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].damping_ratio" valueReference="39" description="Damping ratio of mode 1 at modes.rotor_speed" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].damping_ratio" valueReference="51" description="Damping ratio of mode 1 at modes.rotor_speed" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].kind" valueReference="40" description="Motion that dominates mode 1" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].kind" valueReference="52" description="Motion that dominates mode 1" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Enumeration declaredType="ModeKind"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].frequency" valueReference="41" description="Damped natural frequency of mode 2 at modes.rotor_speed (rotating frame)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].frequency" valueReference="53" description="Damped natural frequency of mode 2 at modes.rotor_speed (rotating frame)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].damping_ratio" valueReference="42" description="Damping ratio of mode 2 at modes.rotor_speed" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].damping_ratio" valueReference="54" description="Damping ratio of mode 2 at modes.rotor_speed" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].kind" valueReference="43" description="Motion that dominates mode 2" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].kind" valueReference="55" description="Motion that dominates mode 2" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Enumeration declaredType="ModeKind"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].frequency" valueReference="44" description="Damped natural frequency of mode 3 at modes.rotor_speed (rotating frame)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].frequency" valueReference="56" description="Damped natural frequency of mode 3 at modes.rotor_speed (rotating frame)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].damping_ratio" valueReference="45" description="Damping ratio of mode 3 at modes.rotor_speed" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].damping_ratio" valueReference="57" description="Damping ratio of mode 3 at modes.rotor_speed" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].kind" valueReference="46" description="Motion that dominates mode 3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].kind" valueReference="58" description="Motion that dominates mode 3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Enumeration declaredType="ModeKind"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].frequency" valueReference="47" description="Damped natural frequency of mode 4 at modes.rotor_speed (rotating frame)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].frequency" valueReference="59" description="Damped natural frequency of mode 4 at modes.rotor_speed (rotating frame)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].damping_ratio" valueReference="48" description="Damping ratio of mode 4 at modes.rotor_speed" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].damping_ratio" valueReference="60" description="Damping ratio of mode 4 at modes.rotor_speed" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].kind" valueReference="49" description="Motion that dominates mode 4" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].kind" valueReference="61" description="Motion that dominates mode 4" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Enumeration declaredType="ModeKind"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].frequency" valueReference="50" description="Damped natural frequency of mode 5 at modes.rotor_speed (rotating frame)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].frequency" valueReference="62" description="Damped natural frequency of mode 5 at modes.rotor_speed (rotating frame)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].damping_ratio" valueReference="51" description="Damping ratio of mode 5 at modes.rotor_speed" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].damping_ratio" valueReference="63" description="Damping ratio of mode 5 at modes.rotor_speed" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].kind" valueReference="52" description="Motion that dominates mode 5" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].kind" valueReference="64" description="Motion that dominates mode 5" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Enumeration declaredType="ModeKind"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].frequency" valueReference="53" description="Damped natural frequency of mode 6 at modes.rotor_speed (rotating frame)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].frequency" valueReference="65" description="Damped natural frequency of mode 6 at modes.rotor_speed (rotating frame)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].damping_ratio" valueReference="54" description="Damping ratio of mode 6 at modes.rotor_speed" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].damping_ratio" valueReference="66" description="Damping ratio of mode 6 at modes.rotor_speed" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].kind" valueReference="55" description="Motion that dominates mode 6" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].kind" valueReference="67" description="Motion that dominates mode 6" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Enumeration declaredType="ModeKind"/>
     </ScalarVariable>
-    <ScalarVariable name="aero.enabled" valueReference="56" description="Quasi-steady hover aerodynamics (strip theory, uniform dynamic inflow) on" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="aero.enabled" valueReference="68" description="Quasi-steady hover aerodynamics (strip theory, uniform dynamic inflow) on" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="aero.air_density" valueReference="57" description="Air density rho" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="aero.air_density" valueReference="69" description="Air density rho" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg/m3" min="0" max="10" start="1.225"/>
     </ScalarVariable>
-    <ScalarVariable name="aero.lift_slope" valueReference="58" description="Lift-curve slope a of the section (thin airfoil: 2 pi)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="aero.lift_slope" valueReference="70" description="Lift-curve slope a of the section (thin airfoil: 2 pi)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/rad" min="0" max="20" start="6.283185307179586"/>
     </ScalarVariable>
-    <ScalarVariable name="aero.drag_coefficient" valueReference="59" description="Profile drag coefficient cd0" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="aero.drag_coefficient" valueReference="71" description="Profile drag coefficient cd0" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="aero.drag_coefficient_1" valueReference="60" description="Linear profile drag term cd1 (cd = cd0 + cd1 alpha + cd2 alpha^2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="aero.drag_coefficient_1" valueReference="72" description="Linear profile drag term cd1 (cd = cd0 + cd1 alpha + cd2 alpha^2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/rad" min="-10" max="10" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="aero.drag_coefficient_2" valueReference="61" description="Quadratic profile drag term cd2, 1/rad^2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="aero.drag_coefficient_2" valueReference="73" description="Quadratic profile drag term cd2, 1/rad^2" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="aero.ac_offset" valueReference="62" description="Aerodynamic centre ahead of the elastic axis (at most one chord either way)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="aero.ac_offset" valueReference="74" description="Aerodynamic centre ahead of the elastic axis (at most one chord either way)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="aero.tip_loss" valueReference="63" description="Prandtl tip-loss factor on lift and induced drag" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="aero.tip_loss" valueReference="75" description="Prandtl tip-loss factor on lift and induced drag" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="aero.inflow_time_constant" valueReference="64" description="Time constant of the first-order uniform inflow (0: quasi-steady momentum inflow)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="aero.inflow_time_constant" valueReference="76" description="Time constant of the first-order uniform inflow (0: quasi-steady momentum inflow)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" max="10" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor.blade_count" valueReference="65" description="Blades of the rotor: solidity and the thrust the momentum inflow sees (the FMU simulates one blade)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rotor.blade_count" valueReference="77" description="Blades of the rotor: solidity and the thrust the momentum inflow sees (the FMU simulates one blade)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="12" start="4"/>
     </ScalarVariable>
-    <ScalarVariable name="aero.hh_amplitude" valueReference="66" description="Higher-harmonic flap load at the tip, A (x/R)^2 cos(N psi + phase): stands for the N/rev vibratory loads" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="aero.hh_amplitude" valueReference="78" description="Higher-harmonic flap load at the tip, A (x/R)^2 cos(N psi + phase): stands for the N/rev vibratory loads" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-100000" max="100000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="aero.hh_harmonic" valueReference="67" description="Harmonic number N (per rev) of the higher-harmonic load" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="aero.hh_harmonic" valueReference="79" description="Harmonic number N (per rev) of the higher-harmonic load" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="64" start="4"/>
     </ScalarVariable>
-    <ScalarVariable name="aero.hh_phase" valueReference="68" description="Phase of the higher-harmonic load" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="aero.hh_phase" valueReference="80" description="Phase of the higher-harmonic load" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor.omega_input" valueReference="69" description="Rotor speed when rotor.speed_mode = input" causality="input" variability="continuous">
+    <ScalarVariable name="rotor.omega_input" valueReference="81" description="Rotor speed when rotor.speed_mode = input" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor.omega_dot_input" valueReference="70" description="Rotor angular acceleration when rotor.speed_mode = input" causality="input" variability="continuous">
+    <ScalarVariable name="rotor.omega_dot_input" valueReference="82" description="Rotor angular acceleration when rotor.speed_mode = input" causality="input" variability="continuous">
       <Real unit="rad/s2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="tip.force_flap" valueReference="71" description="External tip force along the blade's flap axis (up)" causality="input" variability="continuous">
+    <ScalarVariable name="tip.force_flap" valueReference="83" description="External tip force along the blade's flap axis (up)" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="tip.force_lag" valueReference="72" description="External tip force along the blade's lag axis (toward the leading edge)" causality="input" variability="continuous">
+    <ScalarVariable name="tip.force_lag" valueReference="84" description="External tip force along the blade's lag axis (toward the leading edge)" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="control.collective" valueReference="73" description="Collective pitch theta0 from the swashplate" causality="input" variability="continuous">
+    <ScalarVariable name="control.collective" valueReference="85" description="Collective pitch theta0 from the swashplate" causality="input" variability="continuous">
       <Real unit="rad" min="-0.7853981633974483" max="0.7853981633974483" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="control.cyclic_cos" valueReference="74" description="Cyclic pitch theta1c (multiplies cos psi)" causality="input" variability="continuous">
+    <ScalarVariable name="control.cyclic_cos" valueReference="86" description="Cyclic pitch theta1c (multiplies cos psi)" causality="input" variability="continuous">
       <Real unit="rad" min="-0.7853981633974483" max="0.7853981633974483" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="control.cyclic_sin" valueReference="75" description="Cyclic pitch theta1s (multiplies sin psi)" causality="input" variability="continuous">
+    <ScalarVariable name="control.cyclic_sin" valueReference="87" description="Cyclic pitch theta1s (multiplies sin psi)" causality="input" variability="continuous">
       <Real unit="rad" min="-0.7853981633974483" max="0.7853981633974483" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].load_flap" valueReference="76" description="External flap load per unit length at x/R = 0.0 (interpolated linearly between stations)" causality="input" variability="continuous">
+    <ScalarVariable name="station[1].load_flap" valueReference="88" description="External flap load per unit length at x/R = 0.0 (interpolated linearly between stations)" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].load_lag" valueReference="77" description="External lag load per unit length at x/R = 0.0" causality="input" variability="continuous">
+    <ScalarVariable name="station[1].load_lag" valueReference="89" description="External lag load per unit length at x/R = 0.0" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].load_pitch" valueReference="78" description="External pitching moment per unit length about the elastic axis at x/R = 0.0" causality="input" variability="continuous">
+    <ScalarVariable name="station[1].load_pitch" valueReference="90" description="External pitching moment per unit length about the elastic axis at x/R = 0.0" causality="input" variability="continuous">
       <Real unit="N.m/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].load_flap" valueReference="79" description="External flap load per unit length at x/R = 0.1 (interpolated linearly between stations)" causality="input" variability="continuous">
+    <ScalarVariable name="station[2].load_flap" valueReference="91" description="External flap load per unit length at x/R = 0.1 (interpolated linearly between stations)" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].load_lag" valueReference="80" description="External lag load per unit length at x/R = 0.1" causality="input" variability="continuous">
+    <ScalarVariable name="station[2].load_lag" valueReference="92" description="External lag load per unit length at x/R = 0.1" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].load_pitch" valueReference="81" description="External pitching moment per unit length about the elastic axis at x/R = 0.1" causality="input" variability="continuous">
+    <ScalarVariable name="station[2].load_pitch" valueReference="93" description="External pitching moment per unit length about the elastic axis at x/R = 0.1" causality="input" variability="continuous">
       <Real unit="N.m/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].load_flap" valueReference="82" description="External flap load per unit length at x/R = 0.2 (interpolated linearly between stations)" causality="input" variability="continuous">
+    <ScalarVariable name="station[3].load_flap" valueReference="94" description="External flap load per unit length at x/R = 0.2 (interpolated linearly between stations)" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].load_lag" valueReference="83" description="External lag load per unit length at x/R = 0.2" causality="input" variability="continuous">
+    <ScalarVariable name="station[3].load_lag" valueReference="95" description="External lag load per unit length at x/R = 0.2" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].load_pitch" valueReference="84" description="External pitching moment per unit length about the elastic axis at x/R = 0.2" causality="input" variability="continuous">
+    <ScalarVariable name="station[3].load_pitch" valueReference="96" description="External pitching moment per unit length about the elastic axis at x/R = 0.2" causality="input" variability="continuous">
       <Real unit="N.m/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].load_flap" valueReference="85" description="External flap load per unit length at x/R = 0.3 (interpolated linearly between stations)" causality="input" variability="continuous">
+    <ScalarVariable name="station[4].load_flap" valueReference="97" description="External flap load per unit length at x/R = 0.3 (interpolated linearly between stations)" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].load_lag" valueReference="86" description="External lag load per unit length at x/R = 0.3" causality="input" variability="continuous">
+    <ScalarVariable name="station[4].load_lag" valueReference="98" description="External lag load per unit length at x/R = 0.3" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].load_pitch" valueReference="87" description="External pitching moment per unit length about the elastic axis at x/R = 0.3" causality="input" variability="continuous">
+    <ScalarVariable name="station[4].load_pitch" valueReference="99" description="External pitching moment per unit length about the elastic axis at x/R = 0.3" causality="input" variability="continuous">
       <Real unit="N.m/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].load_flap" valueReference="88" description="External flap load per unit length at x/R = 0.4 (interpolated linearly between stations)" causality="input" variability="continuous">
+    <ScalarVariable name="station[5].load_flap" valueReference="100" description="External flap load per unit length at x/R = 0.4 (interpolated linearly between stations)" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].load_lag" valueReference="89" description="External lag load per unit length at x/R = 0.4" causality="input" variability="continuous">
+    <ScalarVariable name="station[5].load_lag" valueReference="101" description="External lag load per unit length at x/R = 0.4" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].load_pitch" valueReference="90" description="External pitching moment per unit length about the elastic axis at x/R = 0.4" causality="input" variability="continuous">
+    <ScalarVariable name="station[5].load_pitch" valueReference="102" description="External pitching moment per unit length about the elastic axis at x/R = 0.4" causality="input" variability="continuous">
       <Real unit="N.m/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].load_flap" valueReference="91" description="External flap load per unit length at x/R = 0.5 (interpolated linearly between stations)" causality="input" variability="continuous">
+    <ScalarVariable name="station[6].load_flap" valueReference="103" description="External flap load per unit length at x/R = 0.5 (interpolated linearly between stations)" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].load_lag" valueReference="92" description="External lag load per unit length at x/R = 0.5" causality="input" variability="continuous">
+    <ScalarVariable name="station[6].load_lag" valueReference="104" description="External lag load per unit length at x/R = 0.5" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].load_pitch" valueReference="93" description="External pitching moment per unit length about the elastic axis at x/R = 0.5" causality="input" variability="continuous">
+    <ScalarVariable name="station[6].load_pitch" valueReference="105" description="External pitching moment per unit length about the elastic axis at x/R = 0.5" causality="input" variability="continuous">
       <Real unit="N.m/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].load_flap" valueReference="94" description="External flap load per unit length at x/R = 0.6 (interpolated linearly between stations)" causality="input" variability="continuous">
+    <ScalarVariable name="station[7].load_flap" valueReference="106" description="External flap load per unit length at x/R = 0.6 (interpolated linearly between stations)" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].load_lag" valueReference="95" description="External lag load per unit length at x/R = 0.6" causality="input" variability="continuous">
+    <ScalarVariable name="station[7].load_lag" valueReference="107" description="External lag load per unit length at x/R = 0.6" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].load_pitch" valueReference="96" description="External pitching moment per unit length about the elastic axis at x/R = 0.6" causality="input" variability="continuous">
+    <ScalarVariable name="station[7].load_pitch" valueReference="108" description="External pitching moment per unit length about the elastic axis at x/R = 0.6" causality="input" variability="continuous">
       <Real unit="N.m/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].load_flap" valueReference="97" description="External flap load per unit length at x/R = 0.7 (interpolated linearly between stations)" causality="input" variability="continuous">
+    <ScalarVariable name="station[8].load_flap" valueReference="109" description="External flap load per unit length at x/R = 0.7 (interpolated linearly between stations)" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].load_lag" valueReference="98" description="External lag load per unit length at x/R = 0.7" causality="input" variability="continuous">
+    <ScalarVariable name="station[8].load_lag" valueReference="110" description="External lag load per unit length at x/R = 0.7" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].load_pitch" valueReference="99" description="External pitching moment per unit length about the elastic axis at x/R = 0.7" causality="input" variability="continuous">
+    <ScalarVariable name="station[8].load_pitch" valueReference="111" description="External pitching moment per unit length about the elastic axis at x/R = 0.7" causality="input" variability="continuous">
       <Real unit="N.m/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].load_flap" valueReference="100" description="External flap load per unit length at x/R = 0.8 (interpolated linearly between stations)" causality="input" variability="continuous">
+    <ScalarVariable name="station[9].load_flap" valueReference="112" description="External flap load per unit length at x/R = 0.8 (interpolated linearly between stations)" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].load_lag" valueReference="101" description="External lag load per unit length at x/R = 0.8" causality="input" variability="continuous">
+    <ScalarVariable name="station[9].load_lag" valueReference="113" description="External lag load per unit length at x/R = 0.8" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].load_pitch" valueReference="102" description="External pitching moment per unit length about the elastic axis at x/R = 0.8" causality="input" variability="continuous">
+    <ScalarVariable name="station[9].load_pitch" valueReference="114" description="External pitching moment per unit length about the elastic axis at x/R = 0.8" causality="input" variability="continuous">
       <Real unit="N.m/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].load_flap" valueReference="103" description="External flap load per unit length at x/R = 0.9 (interpolated linearly between stations)" causality="input" variability="continuous">
+    <ScalarVariable name="station[10].load_flap" valueReference="115" description="External flap load per unit length at x/R = 0.9 (interpolated linearly between stations)" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].load_lag" valueReference="104" description="External lag load per unit length at x/R = 0.9" causality="input" variability="continuous">
+    <ScalarVariable name="station[10].load_lag" valueReference="116" description="External lag load per unit length at x/R = 0.9" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].load_pitch" valueReference="105" description="External pitching moment per unit length about the elastic axis at x/R = 0.9" causality="input" variability="continuous">
+    <ScalarVariable name="station[10].load_pitch" valueReference="117" description="External pitching moment per unit length about the elastic axis at x/R = 0.9" causality="input" variability="continuous">
       <Real unit="N.m/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].load_flap" valueReference="106" description="External flap load per unit length at x/R = 1.0 (interpolated linearly between stations)" causality="input" variability="continuous">
+    <ScalarVariable name="station[11].load_flap" valueReference="118" description="External flap load per unit length at x/R = 1.0 (interpolated linearly between stations)" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].load_lag" valueReference="107" description="External lag load per unit length at x/R = 1.0" causality="input" variability="continuous">
+    <ScalarVariable name="station[11].load_lag" valueReference="119" description="External lag load per unit length at x/R = 1.0" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].load_pitch" valueReference="108" description="External pitching moment per unit length about the elastic axis at x/R = 1.0" causality="input" variability="continuous">
+    <ScalarVariable name="station[11].load_pitch" valueReference="120" description="External pitching moment per unit length about the elastic axis at x/R = 1.0" causality="input" variability="continuous">
       <Real unit="N.m/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor.omega" valueReference="109" description="Rotor speed Omega" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rotor.omega" valueReference="121" description="Rotor speed Omega" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor.azimuth" valueReference="110" description="Rotor azimuth psi (not wrapped)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rotor.azimuth" valueReference="122" description="Rotor azimuth psi (not wrapped)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="tip.axial" valueReference="111" description="Elastic axial displacement u of the tip" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip.axial" valueReference="123" description="Elastic axial displacement u of the tip" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tip.lag" valueReference="112" description="Lag deflection v of the tip" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip.lag" valueReference="124" description="Lag deflection v of the tip" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tip.flap" valueReference="113" description="Flap deflection w of the tip" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip.flap" valueReference="125" description="Flap deflection w of the tip" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tip.twist" valueReference="114" description="Elastic twist phi of the tip" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip.twist" valueReference="126" description="Elastic twist phi of the tip" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="root.tension" valueReference="115" description="Tension at the root, from equilibrium of the whole blade" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root.tension" valueReference="127" description="Tension at the root, from equilibrium of the whole blade" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="root.lag_shear" valueReference="116" description="Lag shear force at the root" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root.lag_shear" valueReference="128" description="Lag shear force at the root" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="root.flap_shear" valueReference="117" description="Flap shear force at the root" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root.flap_shear" valueReference="129" description="Flap shear force at the root" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="root.torque" valueReference="118" description="Torque about the elastic axis at the root" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root.torque" valueReference="130" description="Torque about the elastic axis at the root" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="root.flap_moment" valueReference="119" description="Flap bending moment at the root" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root.flap_moment" valueReference="131" description="Flap bending moment at the root" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="root.lag_moment" valueReference="120" description="Lag bending moment at the root" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root.lag_moment" valueReference="132" description="Lag bending moment at the root" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="hub.force_x" valueReference="121" description="Force of the blade on the hub, hub X (aft)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hub.force_x" valueReference="133" description="Force of the blade on the hub, hub X (aft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="hub.force_y" valueReference="122" description="Force of the blade on the hub, hub Y (starboard)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hub.force_y" valueReference="134" description="Force of the blade on the hub, hub Y (starboard)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="hub.force_z" valueReference="123" description="Force of the blade on the hub, hub Z (up)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hub.force_z" valueReference="135" description="Force of the blade on the hub, hub Z (up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="hub.moment_x" valueReference="124" description="Moment of the blade on the hub about its centre, hub X" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hub.moment_x" valueReference="136" description="Moment of the blade on the hub about its centre, hub X" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="hub.moment_y" valueReference="125" description="Moment of the blade on the hub about its centre, hub Y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hub.moment_y" valueReference="137" description="Moment of the blade on the hub about its centre, hub Y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="hub.moment_z" valueReference="126" description="Moment of the blade on the hub about its centre, hub Z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hub.moment_z" valueReference="138" description="Moment of the blade on the hub about its centre, hub Z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="hinge.flap" valueReference="127" description="Flap hinge angle beta, positive up (articulated hub; 0 hingeless)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hinge.flap" valueReference="139" description="Flap hinge angle beta, positive up (articulated hub; 0 hingeless)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="hinge.lag" valueReference="128" description="Lag hinge angle zeta of seed Table 1 (articulated hub; 0 hingeless)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hinge.lag" valueReference="140" description="Lag hinge angle zeta of seed Table 1 (articulated hub; 0 hingeless)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="hinge.flap_rate" valueReference="129" description="Flap hinge rate" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hinge.flap_rate" valueReference="141" description="Flap hinge rate" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="hinge.lag_rate" valueReference="130" description="Lag hinge rate" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hinge.lag_rate" valueReference="142" description="Lag hinge rate" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="hinge.flap_moment" valueReference="131" description="Moment of the flap hinge's spring and damper on the blade's flapping" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hinge.flap_moment" valueReference="143" description="Moment of the flap hinge's spring and damper on the blade's flapping" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="hinge.lag_moment" valueReference="132" description="Moment of the lag hinge's spring and lag damper" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hinge.lag_moment" valueReference="144" description="Moment of the lag hinge's spring and lag damper" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="root.pitch" valueReference="133" description="Root pitch theta: the controls, plus the pitch link's pitch-flap and pitch-lag couplings (articulated hub)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root.pitch" valueReference="145" description="Root pitch theta: the controls, plus the pitch link's pitch-flap and pitch-lag couplings (articulated hub)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="pitch_horn.displacement" valueReference="134" description="Height of the pitch horn's tip (the link's attachment, w_bl) above its place at zero hinge angles and pitch, hub Z (articulated hub with a pitch link; 0 otherwise)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pitch_horn.displacement" valueReference="146" description="Height of the pitch horn's tip (the link's or the device's attachment, w_bl) above its place at zero hinge angles and pitch, hub Z (articulated hub with a pitch horn; 0 otherwise)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="pitch_horn.velocity" valueReference="135" description="Rate of pitch_horn.displacement" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pitch_horn.velocity" valueReference="147" description="Rate of pitch_horn.displacement" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="pitch_link.force" valueReference="136" description="Force of the pitch link on the swashplate, positive up (hub +Z): it holds the blade's moment about the pitch axis (articulated hub with a pitch link; 0 otherwise)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pitch_link.force" valueReference="148" description="Force of the pitch link, or of the device, on the swashplate side, positive up (hub +Z): minus its force on the pitch horn (articulated hub with a pitch horn; 0 otherwise)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.kinetic" valueReference="137" description="Kinetic energy of the blade's absolute motion" causality="output" variability="continuous" initial="calculated">
-      <Real unit="J"/>
+    <ScalarVariable name="actuator.position" valueReference="149" description="Actuating mass position x_a, hub Z (device.pitch_link = device; 0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.strain" valueReference="138" description="Strain energy of the blade" causality="output" variability="continuous" initial="calculated">
-      <Real unit="J"/>
+    <ScalarVariable name="actuator.velocity" valueReference="150" description="Actuating mass velocity dx_a/dt" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.rotating_frame" valueReference="139" description="Energy in the rotating frame T2 - T0 + U (conserved at constant speed without damping or loads)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="J"/>
+    <ScalarVariable name="swashplate.position" valueReference="151" description="Controlled mass (swashplate) position x_c, hub Z (device.pitch_link = device; 0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="aero.thrust" valueReference="140" description="Thrust of the whole rotor (rotor.blade_count identical blades)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="swashplate.velocity" valueReference="152" description="Controlled mass (swashplate) velocity dx_c/dt" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="device.friction_force" valueReference="153" description="Friction force F_f on the controlled mass (seed Eq. 14)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="aero.torque" valueReference="141" description="Aerodynamic torque of the whole rotor" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="device.switch_indicator" valueReference="154" description="State-switch indicator C = x_c' (x_a' - x_c') (seed Eq. 15)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m2/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="device.force_on_blade" valueReference="155" description="Force of the device's springs and dampers on the pitch horn's tip, positive up (hub +Z)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="device.dissipated_energy" valueReference="156" description="Energy dissipated by friction and the viscous dampers since the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="device.friction_dissipated_energy" valueReference="157" description="Energy dissipated by friction since the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="device.work_on_blade" valueReference="158" description="Work done on the blade by the device since the start (minus the pitch horn's work on the device)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="device.stored_energy" valueReference="159" description="Kinetic energy of the device's masses plus the energy of its springs" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.kinetic" valueReference="160" description="Kinetic energy of the blade's absolute motion" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.strain" valueReference="161" description="Strain energy of the blade" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.rotating_frame" valueReference="162" description="Energy in the rotating frame T2 - T0 + U (conserved at constant speed without damping or loads)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="aero.thrust" valueReference="163" description="Thrust of the whole rotor (rotor.blade_count identical blades)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="aero.torque" valueReference="164" description="Aerodynamic torque of the whole rotor" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="aero.power" valueReference="142" description="Aerodynamic power of the whole rotor" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="aero.power" valueReference="165" description="Aerodynamic power of the whole rotor" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="aero.CT" valueReference="143" description="Thrust coefficient T / (rho pi R^2 (Omega R)^2)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="aero.CT" valueReference="166" description="Thrust coefficient T / (rho pi R^2 (Omega R)^2)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="aero.CQ" valueReference="144" description="Torque coefficient Q / (rho pi R^2 (Omega R)^2 R)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="aero.CQ" valueReference="167" description="Torque coefficient Q / (rho pi R^2 (Omega R)^2 R)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="aero.inflow_ratio" valueReference="145" description="Uniform inflow ratio lambda" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="aero.inflow_ratio" valueReference="168" description="Uniform inflow ratio lambda" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].flap" valueReference="146" description="Flap deflection w at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="device.engaged" valueReference="169" description="Whether the device's friction contact is engaged (device.pitch_link = device)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="station[1].flap" valueReference="170" description="Flap deflection w at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].lag" valueReference="147" description="Lag deflection v at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].lag" valueReference="171" description="Lag deflection v at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].twist" valueReference="148" description="Elastic twist phi at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].twist" valueReference="172" description="Elastic twist phi at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].flap_moment" valueReference="149" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].flap_moment" valueReference="173" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].lag_moment" valueReference="150" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].lag_moment" valueReference="174" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].flap_shear" valueReference="151" description="Flap shear force at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].flap_shear" valueReference="175" description="Flap shear force at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].lag_shear" valueReference="152" description="Lag shear force at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].lag_shear" valueReference="176" description="Lag shear force at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].torque" valueReference="153" description="Torque about the elastic axis at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].torque" valueReference="177" description="Torque about the elastic axis at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].tension" valueReference="154" description="Tension at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].tension" valueReference="178" description="Tension at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].flap_moment_nd" valueReference="155" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].flap_moment_nd" valueReference="179" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].flap_shear_nd" valueReference="156" description="Flap shear / (m Omega^2 R) at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].flap_shear_nd" valueReference="180" description="Flap shear / (m Omega^2 R) at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].lag_moment_nd" valueReference="157" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].lag_moment_nd" valueReference="181" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].lag_shear_nd" valueReference="158" description="Lag shear / (m Omega^2 R) at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].lag_shear_nd" valueReference="182" description="Lag shear / (m Omega^2 R) at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].aero_lift" valueReference="159" description="Aerodynamic lift per unit length (up) at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].aero_lift" valueReference="183" description="Aerodynamic lift per unit length (up) at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].aero_drag" valueReference="160" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].aero_drag" valueReference="184" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].aero_moment" valueReference="161" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].aero_moment" valueReference="185" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].flap" valueReference="162" description="Flap deflection w at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].flap" valueReference="186" description="Flap deflection w at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].lag" valueReference="163" description="Lag deflection v at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].lag" valueReference="187" description="Lag deflection v at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].twist" valueReference="164" description="Elastic twist phi at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].twist" valueReference="188" description="Elastic twist phi at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].flap_moment" valueReference="165" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].flap_moment" valueReference="189" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].lag_moment" valueReference="166" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].lag_moment" valueReference="190" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].flap_shear" valueReference="167" description="Flap shear force at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].flap_shear" valueReference="191" description="Flap shear force at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].lag_shear" valueReference="168" description="Lag shear force at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].lag_shear" valueReference="192" description="Lag shear force at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].torque" valueReference="169" description="Torque about the elastic axis at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].torque" valueReference="193" description="Torque about the elastic axis at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].tension" valueReference="170" description="Tension at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].tension" valueReference="194" description="Tension at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].flap_moment_nd" valueReference="171" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].flap_moment_nd" valueReference="195" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].flap_shear_nd" valueReference="172" description="Flap shear / (m Omega^2 R) at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].flap_shear_nd" valueReference="196" description="Flap shear / (m Omega^2 R) at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].lag_moment_nd" valueReference="173" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].lag_moment_nd" valueReference="197" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].lag_shear_nd" valueReference="174" description="Lag shear / (m Omega^2 R) at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].lag_shear_nd" valueReference="198" description="Lag shear / (m Omega^2 R) at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].aero_lift" valueReference="175" description="Aerodynamic lift per unit length (up) at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].aero_lift" valueReference="199" description="Aerodynamic lift per unit length (up) at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].aero_drag" valueReference="176" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].aero_drag" valueReference="200" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].aero_moment" valueReference="177" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].aero_moment" valueReference="201" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].flap" valueReference="178" description="Flap deflection w at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].flap" valueReference="202" description="Flap deflection w at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].lag" valueReference="179" description="Lag deflection v at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].lag" valueReference="203" description="Lag deflection v at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].twist" valueReference="180" description="Elastic twist phi at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].twist" valueReference="204" description="Elastic twist phi at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].flap_moment" valueReference="181" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].flap_moment" valueReference="205" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].lag_moment" valueReference="182" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].lag_moment" valueReference="206" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].flap_shear" valueReference="183" description="Flap shear force at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].flap_shear" valueReference="207" description="Flap shear force at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].lag_shear" valueReference="184" description="Lag shear force at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].lag_shear" valueReference="208" description="Lag shear force at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].torque" valueReference="185" description="Torque about the elastic axis at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].torque" valueReference="209" description="Torque about the elastic axis at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].tension" valueReference="186" description="Tension at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].tension" valueReference="210" description="Tension at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].flap_moment_nd" valueReference="187" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].flap_moment_nd" valueReference="211" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].flap_shear_nd" valueReference="188" description="Flap shear / (m Omega^2 R) at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].flap_shear_nd" valueReference="212" description="Flap shear / (m Omega^2 R) at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].lag_moment_nd" valueReference="189" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].lag_moment_nd" valueReference="213" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].lag_shear_nd" valueReference="190" description="Lag shear / (m Omega^2 R) at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].lag_shear_nd" valueReference="214" description="Lag shear / (m Omega^2 R) at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].aero_lift" valueReference="191" description="Aerodynamic lift per unit length (up) at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].aero_lift" valueReference="215" description="Aerodynamic lift per unit length (up) at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].aero_drag" valueReference="192" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].aero_drag" valueReference="216" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].aero_moment" valueReference="193" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].aero_moment" valueReference="217" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].flap" valueReference="194" description="Flap deflection w at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].flap" valueReference="218" description="Flap deflection w at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].lag" valueReference="195" description="Lag deflection v at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].lag" valueReference="219" description="Lag deflection v at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].twist" valueReference="196" description="Elastic twist phi at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].twist" valueReference="220" description="Elastic twist phi at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].flap_moment" valueReference="197" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].flap_moment" valueReference="221" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].lag_moment" valueReference="198" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].lag_moment" valueReference="222" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].flap_shear" valueReference="199" description="Flap shear force at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].flap_shear" valueReference="223" description="Flap shear force at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].lag_shear" valueReference="200" description="Lag shear force at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].lag_shear" valueReference="224" description="Lag shear force at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].torque" valueReference="201" description="Torque about the elastic axis at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].torque" valueReference="225" description="Torque about the elastic axis at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].tension" valueReference="202" description="Tension at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].tension" valueReference="226" description="Tension at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].flap_moment_nd" valueReference="203" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].flap_moment_nd" valueReference="227" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].flap_shear_nd" valueReference="204" description="Flap shear / (m Omega^2 R) at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].flap_shear_nd" valueReference="228" description="Flap shear / (m Omega^2 R) at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].lag_moment_nd" valueReference="205" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].lag_moment_nd" valueReference="229" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].lag_shear_nd" valueReference="206" description="Lag shear / (m Omega^2 R) at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].lag_shear_nd" valueReference="230" description="Lag shear / (m Omega^2 R) at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].aero_lift" valueReference="207" description="Aerodynamic lift per unit length (up) at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].aero_lift" valueReference="231" description="Aerodynamic lift per unit length (up) at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].aero_drag" valueReference="208" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].aero_drag" valueReference="232" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].aero_moment" valueReference="209" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].aero_moment" valueReference="233" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].flap" valueReference="210" description="Flap deflection w at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].flap" valueReference="234" description="Flap deflection w at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].lag" valueReference="211" description="Lag deflection v at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].lag" valueReference="235" description="Lag deflection v at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].twist" valueReference="212" description="Elastic twist phi at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].twist" valueReference="236" description="Elastic twist phi at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].flap_moment" valueReference="213" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].flap_moment" valueReference="237" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].lag_moment" valueReference="214" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].lag_moment" valueReference="238" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].flap_shear" valueReference="215" description="Flap shear force at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].flap_shear" valueReference="239" description="Flap shear force at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].lag_shear" valueReference="216" description="Lag shear force at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].lag_shear" valueReference="240" description="Lag shear force at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].torque" valueReference="217" description="Torque about the elastic axis at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].torque" valueReference="241" description="Torque about the elastic axis at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].tension" valueReference="218" description="Tension at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].tension" valueReference="242" description="Tension at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].flap_moment_nd" valueReference="219" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].flap_moment_nd" valueReference="243" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].flap_shear_nd" valueReference="220" description="Flap shear / (m Omega^2 R) at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].flap_shear_nd" valueReference="244" description="Flap shear / (m Omega^2 R) at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].lag_moment_nd" valueReference="221" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].lag_moment_nd" valueReference="245" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].lag_shear_nd" valueReference="222" description="Lag shear / (m Omega^2 R) at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].lag_shear_nd" valueReference="246" description="Lag shear / (m Omega^2 R) at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].aero_lift" valueReference="223" description="Aerodynamic lift per unit length (up) at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].aero_lift" valueReference="247" description="Aerodynamic lift per unit length (up) at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].aero_drag" valueReference="224" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].aero_drag" valueReference="248" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].aero_moment" valueReference="225" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].aero_moment" valueReference="249" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].flap" valueReference="226" description="Flap deflection w at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].flap" valueReference="250" description="Flap deflection w at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].lag" valueReference="227" description="Lag deflection v at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].lag" valueReference="251" description="Lag deflection v at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].twist" valueReference="228" description="Elastic twist phi at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].twist" valueReference="252" description="Elastic twist phi at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].flap_moment" valueReference="229" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].flap_moment" valueReference="253" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].lag_moment" valueReference="230" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].lag_moment" valueReference="254" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].flap_shear" valueReference="231" description="Flap shear force at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].flap_shear" valueReference="255" description="Flap shear force at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].lag_shear" valueReference="232" description="Lag shear force at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].lag_shear" valueReference="256" description="Lag shear force at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].torque" valueReference="233" description="Torque about the elastic axis at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].torque" valueReference="257" description="Torque about the elastic axis at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].tension" valueReference="234" description="Tension at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].tension" valueReference="258" description="Tension at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].flap_moment_nd" valueReference="235" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].flap_moment_nd" valueReference="259" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].flap_shear_nd" valueReference="236" description="Flap shear / (m Omega^2 R) at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].flap_shear_nd" valueReference="260" description="Flap shear / (m Omega^2 R) at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].lag_moment_nd" valueReference="237" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].lag_moment_nd" valueReference="261" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].lag_shear_nd" valueReference="238" description="Lag shear / (m Omega^2 R) at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].lag_shear_nd" valueReference="262" description="Lag shear / (m Omega^2 R) at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].aero_lift" valueReference="239" description="Aerodynamic lift per unit length (up) at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].aero_lift" valueReference="263" description="Aerodynamic lift per unit length (up) at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].aero_drag" valueReference="240" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].aero_drag" valueReference="264" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].aero_moment" valueReference="241" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].aero_moment" valueReference="265" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].flap" valueReference="242" description="Flap deflection w at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].flap" valueReference="266" description="Flap deflection w at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].lag" valueReference="243" description="Lag deflection v at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].lag" valueReference="267" description="Lag deflection v at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].twist" valueReference="244" description="Elastic twist phi at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].twist" valueReference="268" description="Elastic twist phi at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].flap_moment" valueReference="245" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].flap_moment" valueReference="269" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].lag_moment" valueReference="246" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].lag_moment" valueReference="270" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].flap_shear" valueReference="247" description="Flap shear force at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].flap_shear" valueReference="271" description="Flap shear force at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].lag_shear" valueReference="248" description="Lag shear force at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].lag_shear" valueReference="272" description="Lag shear force at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].torque" valueReference="249" description="Torque about the elastic axis at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].torque" valueReference="273" description="Torque about the elastic axis at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].tension" valueReference="250" description="Tension at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].tension" valueReference="274" description="Tension at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].flap_moment_nd" valueReference="251" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].flap_moment_nd" valueReference="275" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].flap_shear_nd" valueReference="252" description="Flap shear / (m Omega^2 R) at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].flap_shear_nd" valueReference="276" description="Flap shear / (m Omega^2 R) at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].lag_moment_nd" valueReference="253" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].lag_moment_nd" valueReference="277" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].lag_shear_nd" valueReference="254" description="Lag shear / (m Omega^2 R) at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].lag_shear_nd" valueReference="278" description="Lag shear / (m Omega^2 R) at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].aero_lift" valueReference="255" description="Aerodynamic lift per unit length (up) at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].aero_lift" valueReference="279" description="Aerodynamic lift per unit length (up) at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].aero_drag" valueReference="256" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].aero_drag" valueReference="280" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].aero_moment" valueReference="257" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].aero_moment" valueReference="281" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].flap" valueReference="258" description="Flap deflection w at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].flap" valueReference="282" description="Flap deflection w at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].lag" valueReference="259" description="Lag deflection v at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].lag" valueReference="283" description="Lag deflection v at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].twist" valueReference="260" description="Elastic twist phi at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].twist" valueReference="284" description="Elastic twist phi at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].flap_moment" valueReference="261" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].flap_moment" valueReference="285" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].lag_moment" valueReference="262" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].lag_moment" valueReference="286" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].flap_shear" valueReference="263" description="Flap shear force at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].flap_shear" valueReference="287" description="Flap shear force at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].lag_shear" valueReference="264" description="Lag shear force at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].lag_shear" valueReference="288" description="Lag shear force at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].torque" valueReference="265" description="Torque about the elastic axis at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].torque" valueReference="289" description="Torque about the elastic axis at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].tension" valueReference="266" description="Tension at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].tension" valueReference="290" description="Tension at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].flap_moment_nd" valueReference="267" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].flap_moment_nd" valueReference="291" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].flap_shear_nd" valueReference="268" description="Flap shear / (m Omega^2 R) at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].flap_shear_nd" valueReference="292" description="Flap shear / (m Omega^2 R) at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].lag_moment_nd" valueReference="269" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].lag_moment_nd" valueReference="293" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].lag_shear_nd" valueReference="270" description="Lag shear / (m Omega^2 R) at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].lag_shear_nd" valueReference="294" description="Lag shear / (m Omega^2 R) at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].aero_lift" valueReference="271" description="Aerodynamic lift per unit length (up) at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].aero_lift" valueReference="295" description="Aerodynamic lift per unit length (up) at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].aero_drag" valueReference="272" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].aero_drag" valueReference="296" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].aero_moment" valueReference="273" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].aero_moment" valueReference="297" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].flap" valueReference="274" description="Flap deflection w at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].flap" valueReference="298" description="Flap deflection w at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].lag" valueReference="275" description="Lag deflection v at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].lag" valueReference="299" description="Lag deflection v at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].twist" valueReference="276" description="Elastic twist phi at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].twist" valueReference="300" description="Elastic twist phi at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].flap_moment" valueReference="277" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].flap_moment" valueReference="301" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].lag_moment" valueReference="278" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].lag_moment" valueReference="302" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].flap_shear" valueReference="279" description="Flap shear force at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].flap_shear" valueReference="303" description="Flap shear force at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].lag_shear" valueReference="280" description="Lag shear force at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].lag_shear" valueReference="304" description="Lag shear force at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].torque" valueReference="281" description="Torque about the elastic axis at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].torque" valueReference="305" description="Torque about the elastic axis at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].tension" valueReference="282" description="Tension at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].tension" valueReference="306" description="Tension at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].flap_moment_nd" valueReference="283" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].flap_moment_nd" valueReference="307" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].flap_shear_nd" valueReference="284" description="Flap shear / (m Omega^2 R) at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].flap_shear_nd" valueReference="308" description="Flap shear / (m Omega^2 R) at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].lag_moment_nd" valueReference="285" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].lag_moment_nd" valueReference="309" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].lag_shear_nd" valueReference="286" description="Lag shear / (m Omega^2 R) at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].lag_shear_nd" valueReference="310" description="Lag shear / (m Omega^2 R) at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].aero_lift" valueReference="287" description="Aerodynamic lift per unit length (up) at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].aero_lift" valueReference="311" description="Aerodynamic lift per unit length (up) at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].aero_drag" valueReference="288" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].aero_drag" valueReference="312" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].aero_moment" valueReference="289" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].aero_moment" valueReference="313" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].flap" valueReference="290" description="Flap deflection w at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].flap" valueReference="314" description="Flap deflection w at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].lag" valueReference="291" description="Lag deflection v at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].lag" valueReference="315" description="Lag deflection v at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].twist" valueReference="292" description="Elastic twist phi at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].twist" valueReference="316" description="Elastic twist phi at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].flap_moment" valueReference="293" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].flap_moment" valueReference="317" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].lag_moment" valueReference="294" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].lag_moment" valueReference="318" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].flap_shear" valueReference="295" description="Flap shear force at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].flap_shear" valueReference="319" description="Flap shear force at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].lag_shear" valueReference="296" description="Lag shear force at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].lag_shear" valueReference="320" description="Lag shear force at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].torque" valueReference="297" description="Torque about the elastic axis at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].torque" valueReference="321" description="Torque about the elastic axis at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].tension" valueReference="298" description="Tension at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].tension" valueReference="322" description="Tension at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].flap_moment_nd" valueReference="299" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].flap_moment_nd" valueReference="323" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].flap_shear_nd" valueReference="300" description="Flap shear / (m Omega^2 R) at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].flap_shear_nd" valueReference="324" description="Flap shear / (m Omega^2 R) at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].lag_moment_nd" valueReference="301" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].lag_moment_nd" valueReference="325" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].lag_shear_nd" valueReference="302" description="Lag shear / (m Omega^2 R) at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].lag_shear_nd" valueReference="326" description="Lag shear / (m Omega^2 R) at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].aero_lift" valueReference="303" description="Aerodynamic lift per unit length (up) at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].aero_lift" valueReference="327" description="Aerodynamic lift per unit length (up) at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].aero_drag" valueReference="304" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].aero_drag" valueReference="328" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].aero_moment" valueReference="305" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].aero_moment" valueReference="329" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].flap" valueReference="306" description="Flap deflection w at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].flap" valueReference="330" description="Flap deflection w at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].lag" valueReference="307" description="Lag deflection v at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].lag" valueReference="331" description="Lag deflection v at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].twist" valueReference="308" description="Elastic twist phi at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].twist" valueReference="332" description="Elastic twist phi at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].flap_moment" valueReference="309" description="Flap bending moment, from equilibrium of the part outboard at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].flap_moment" valueReference="333" description="Flap bending moment, from equilibrium of the part outboard at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].lag_moment" valueReference="310" description="Lag bending moment, from equilibrium of the part outboard at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].lag_moment" valueReference="334" description="Lag bending moment, from equilibrium of the part outboard at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].flap_shear" valueReference="311" description="Flap shear force at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].flap_shear" valueReference="335" description="Flap shear force at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].lag_shear" valueReference="312" description="Lag shear force at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].lag_shear" valueReference="336" description="Lag shear force at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].torque" valueReference="313" description="Torque about the elastic axis at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].torque" valueReference="337" description="Torque about the elastic axis at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].tension" valueReference="314" description="Tension at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].tension" valueReference="338" description="Tension at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].flap_moment_nd" valueReference="315" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].flap_moment_nd" valueReference="339" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].flap_shear_nd" valueReference="316" description="Flap shear / (m Omega^2 R) at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].flap_shear_nd" valueReference="340" description="Flap shear / (m Omega^2 R) at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].lag_moment_nd" valueReference="317" description="Lag bending moment / (m Omega^2 R^2) at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].lag_moment_nd" valueReference="341" description="Lag bending moment / (m Omega^2 R^2) at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].lag_shear_nd" valueReference="318" description="Lag shear / (m Omega^2 R) at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].lag_shear_nd" valueReference="342" description="Lag shear / (m Omega^2 R) at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].aero_lift" valueReference="319" description="Aerodynamic lift per unit length (up) at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].aero_lift" valueReference="343" description="Aerodynamic lift per unit length (up) at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].aero_drag" valueReference="320" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].aero_drag" valueReference="344" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].aero_moment" valueReference="321" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].aero_moment" valueReference="345" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="110" dependencies="" dependenciesKind=""/>
-      <Unknown index="111" dependencies="" dependenciesKind=""/>
-      <Unknown index="112" dependencies="" dependenciesKind=""/>
-      <Unknown index="113" dependencies="" dependenciesKind=""/>
-      <Unknown index="114" dependencies="" dependenciesKind=""/>
-      <Unknown index="115" dependencies="" dependenciesKind=""/>
-      <Unknown index="116" dependencies="" dependenciesKind=""/>
-      <Unknown index="117" dependencies="" dependenciesKind=""/>
-      <Unknown index="118" dependencies="" dependenciesKind=""/>
-      <Unknown index="119" dependencies="" dependenciesKind=""/>
-      <Unknown index="120" dependencies="" dependenciesKind=""/>
-      <Unknown index="121" dependencies="" dependenciesKind=""/>
       <Unknown index="122" dependencies="" dependenciesKind=""/>
       <Unknown index="123" dependencies="" dependenciesKind=""/>
       <Unknown index="124" dependencies="" dependenciesKind=""/>
@@ -1296,38 +1378,50 @@
       <Unknown index="320" dependencies="" dependenciesKind=""/>
       <Unknown index="321" dependencies="" dependenciesKind=""/>
       <Unknown index="322" dependencies="" dependenciesKind=""/>
+      <Unknown index="323" dependencies="" dependenciesKind=""/>
+      <Unknown index="324" dependencies="" dependenciesKind=""/>
+      <Unknown index="325" dependencies="" dependenciesKind=""/>
+      <Unknown index="326" dependencies="" dependenciesKind=""/>
+      <Unknown index="327" dependencies="" dependenciesKind=""/>
+      <Unknown index="328" dependencies="" dependenciesKind=""/>
+      <Unknown index="329" dependencies="" dependenciesKind=""/>
+      <Unknown index="330" dependencies="" dependenciesKind=""/>
+      <Unknown index="331" dependencies="" dependenciesKind=""/>
+      <Unknown index="332" dependencies="" dependenciesKind=""/>
+      <Unknown index="333" dependencies="" dependenciesKind=""/>
+      <Unknown index="334" dependencies="" dependenciesKind=""/>
+      <Unknown index="335" dependencies="" dependenciesKind=""/>
+      <Unknown index="336" dependencies="" dependenciesKind=""/>
+      <Unknown index="337" dependencies="" dependenciesKind=""/>
+      <Unknown index="338" dependencies="" dependenciesKind=""/>
+      <Unknown index="339" dependencies="" dependenciesKind=""/>
+      <Unknown index="340" dependencies="" dependenciesKind=""/>
+      <Unknown index="341" dependencies="" dependenciesKind=""/>
+      <Unknown index="342" dependencies="" dependenciesKind=""/>
+      <Unknown index="343" dependencies="" dependenciesKind=""/>
+      <Unknown index="344" dependencies="" dependenciesKind=""/>
+      <Unknown index="345" dependencies="" dependenciesKind=""/>
+      <Unknown index="346" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="39"/>
-      <Unknown index="40"/>
-      <Unknown index="41"/>
-      <Unknown index="42"/>
-      <Unknown index="43"/>
-      <Unknown index="44"/>
-      <Unknown index="45"/>
-      <Unknown index="46"/>
-      <Unknown index="47"/>
-      <Unknown index="48"/>
-      <Unknown index="49"/>
-      <Unknown index="50"/>
       <Unknown index="51"/>
       <Unknown index="52"/>
       <Unknown index="53"/>
       <Unknown index="54"/>
       <Unknown index="55"/>
       <Unknown index="56"/>
-      <Unknown index="110"/>
-      <Unknown index="111"/>
-      <Unknown index="112"/>
-      <Unknown index="113"/>
-      <Unknown index="114"/>
-      <Unknown index="115"/>
-      <Unknown index="116"/>
-      <Unknown index="117"/>
-      <Unknown index="118"/>
-      <Unknown index="119"/>
-      <Unknown index="120"/>
-      <Unknown index="121"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
       <Unknown index="122"/>
       <Unknown index="123"/>
       <Unknown index="124"/>
@@ -1529,6 +1623,30 @@
       <Unknown index="320"/>
       <Unknown index="321"/>
       <Unknown index="322"/>
+      <Unknown index="323"/>
+      <Unknown index="324"/>
+      <Unknown index="325"/>
+      <Unknown index="326"/>
+      <Unknown index="327"/>
+      <Unknown index="328"/>
+      <Unknown index="329"/>
+      <Unknown index="330"/>
+      <Unknown index="331"/>
+      <Unknown index="332"/>
+      <Unknown index="333"/>
+      <Unknown index="334"/>
+      <Unknown index="335"/>
+      <Unknown index="336"/>
+      <Unknown index="337"/>
+      <Unknown index="338"/>
+      <Unknown index="339"/>
+      <Unknown index="340"/>
+      <Unknown index="341"/>
+      <Unknown index="342"/>
+      <Unknown index="343"/>
+      <Unknown index="344"/>
+      <Unknown index="345"/>
+      <Unknown index="346"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -401,11 +401,16 @@ impl BladeModel {
             root_pitch: drive.pitch[0],
             ..Default::default()
         };
-        if let Some((w, w_dot, _)) = self.structure.horn_motion(&self.state.q, &self.state.qd) {
-            out.horn_displacement = w;
-            out.horn_velocity = w_dot;
+        if let Some((w, w_dot, _)) =
+            self.structure
+                .horn_motion(drive.controls, &self.state.q, &self.state.qd)
+        {
+            // The device measures from the swashplate's rest: back to hub Z.
+            let (rest, rest_rate) = self.structure.swashplate_rest(drive.controls);
+            out.horn_displacement = w + rest;
+            out.horn_velocity = w_dot + rest_rate;
             // The device's reaction on the swashplate side.
-            out.force = -self.device_force_now();
+            out.force = -self.device_force_now(drive.controls);
             return out;
         }
         let Some(link) = &self.structure.link else {
@@ -438,19 +443,22 @@ impl BladeModel {
             return DeviceOutputs::default();
         };
         let s = &record.state;
+        let controls = self.drive_now(&self.inputs).controls;
         let (w, _, _) = self
             .structure
-            .horn_motion(&self.state.q, &self.state.qd)
+            .horn_motion(controls, &self.state.q, &self.state.qd)
             .expect("the device");
+        // The device's positions are measured from the swashplate's rest: back to hub Z.
+        let (rest, rest_rate) = self.structure.swashplate_rest(controls);
         DeviceOutputs {
-            actuator_position: s.x_a,
-            actuator_velocity: s.v_a,
-            swashplate_position: s.x_c,
-            swashplate_velocity: s.v_c,
+            actuator_position: s.x_a + rest,
+            actuator_velocity: s.v_a + rest_rate,
+            swashplate_position: s.x_c + rest,
+            swashplate_velocity: s.v_c + rest_rate,
             friction_force: s.friction_force,
             engaged: s.engaged,
             switch_indicator: s.v_c * s.relative_velocity(),
-            force_on_blade: self.device_force_now(),
+            force_on_blade: self.device_force_now(controls),
             dissipated_energy: s.friction_dissipation + s.viscous_dissipation,
             friction_dissipation: s.friction_dissipation,
             work_on_blade: -s.base_work,

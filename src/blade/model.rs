@@ -849,14 +849,53 @@ impl Structure {
         self.device.as_ref().map(|_| self.element_dofs + 2)
     }
 
-    /// The horn tip's height `w` (m), its rate `w'` (m/s) and the height's jet at the hinge and
-    /// pitch motion of `q`, `qd` (with the device; the device's base `w_bl`).
-    pub fn horn_motion(&self, q: &[f64], qd: &[f64]) -> Option<(f64, f64, HornHeightJet)> {
+    /// The horn tip's height `w` (m) and its rate `w'` (m/s) relative to the swashplate's rest
+    /// (the device's base), and the height's jet, at the hinge and pitch motion of `q`, `qd`
+    /// (with the device). The rest is [`swashplate_rest`](Self::swashplate_rest) of the control
+    /// pitch `controls`: the device's positions are measured from it, so its support spring
+    /// holds the collective.
+    pub fn horn_motion(
+        &self,
+        controls: [f64; 3],
+        q: &[f64],
+        qd: &[f64],
+    ) -> Option<(f64, f64, HornHeightJet)> {
         let (g, _) = self.device.as_ref()?;
         let i = self.element_dofs;
         let jet = g.horn_height_jet(q[i], q[i + 1], q[i + 2]);
-        let rate = (0..3).map(|k| jet.gradient[k] * qd[i + k]).sum();
-        Some((jet.height, rate, jet))
+        let rate: f64 = (0..3).map(|k| jet.gradient[k] * qd[i + k]).sum();
+        let (rest, rest_rate) = self.swashplate_rest(controls);
+        Some((jet.height - rest, rate - rest_rate, jet))
+    }
+
+    /// The device's static force on the horn tip as the affine model `[f0, kw, cw]` of
+    /// [`Drive::device_force`]: the swashplate on k1 and its support in series, `-k1 k_s / (k1 +
+    /// k_s)` per metre of the tip above the rest (the actuating mass floats on k2 and carries
+    /// nothing); zero without the device or without a support.
+    pub fn device_static_force(&self) -> [f64; 3] {
+        match &self.device {
+            Some((_, p)) => [
+                0.0,
+                -p.k1 * p.support_stiffness / (p.k1 + p.support_stiffness),
+                0.0,
+            ],
+            None => [0.0; 3],
+        }
+    }
+
+    /// The swashplate's rest height and its rate (hub Z, m and m/s) for the control pitch
+    /// `controls` (angle, rate, acceleration): the height of the horn tip at that pitch and zero
+    /// hinge angles, where the servos hold the swashplate (0 without the device). Measuring the
+    /// device from it leaves its springs' extensions and the friction law unchanged and puts the
+    /// servos' rest in its support spring; the inertia of the rest's own acceleration on the
+    /// device's masses (`m d^2 z_rest / dt^2`, zero for a constant collective) is left out.
+    pub fn swashplate_rest(&self, controls: [f64; 3]) -> (f64, f64) {
+        let Some((g, _)) = self.device.as_ref() else {
+            return (0.0, 0.0);
+        };
+        let sd = g.horn_length * g.horn_side.sign();
+        let (s, c) = controls[0].sin_cos();
+        (sd * s, sd * c * controls[1])
     }
 
     /// The root pitch (angle, rate, acceleration) the rigid pitch link holds at the hinge
@@ -1042,7 +1081,7 @@ impl Structure {
                 out[self.element_dofs + k] =
                     hinge[k] + ks * angle[0] + cs * angle[1] + gradient[k] * root_torque;
             }
-            if let Some((w, w_dot, jet)) = self.horn_motion(q, qd) {
+            if let Some((w, w_dot, jet)) = self.horn_motion(drive.controls, q, qd) {
                 // The root pitch's row: the loads' moment about the pitch axis (the root twist
                 // row, a reaction while the other twist rows balance), and the device's force
                 // F on the horn tip does the virtual work F dZ on flap, lag and pitch.
@@ -1153,7 +1192,7 @@ impl Structure {
         }
         // d/dq_l (-F Z_k), F = f0 + kw Z + cw Z_m q'_m: -F_l Z_k - F Z_kl, with
         // F_l = kw Z_l + cw Z_lm q'_m (through q) and cw Z_l (through q').
-        let (w, w_dot, jet) = self.horn_motion(q, qd).expect("the device");
+        let (w, w_dot, jet) = self.horn_motion(drive.controls, q, qd).expect("the device");
         let [f0, kw, cw] = drive.device_force;
         let force = f0 + kw * w + cw * w_dot;
         let (g, h) = (jet.gradient, jet.hessian);
@@ -1719,19 +1758,20 @@ impl BladeModel {
         let st = &self.state;
         self.structure.at_hinges(&mut d, &st.q, &st.qd, &st.qdd);
         if self.structure.device.is_some() {
-            d.device_force = [self.device_force_now(), 0.0, 0.0];
+            d.device_force = [self.device_force_now(d.controls), 0.0, 0.0];
         }
         d
     }
 
-    /// The device's force on the horn tip at the state (N, hub +Z; 0 without the device).
-    pub fn device_force_now(&self) -> f64 {
+    /// The device's force on the horn tip at the state (N, hub +Z; 0 without the device), with
+    /// the swashplate's rest at the control pitch `controls`.
+    pub fn device_force_now(&self, controls: [f64; 3]) -> f64 {
         let (Some((_, p)), Some(record)) = (&self.structure.device, &self.state.device) else {
             return 0.0;
         };
         let (w, w_dot, _) = self
             .structure
-            .horn_motion(&self.state.q, &self.state.qd)
+            .horn_motion(controls, &self.state.q, &self.state.qd)
             .expect("the device");
         record.state.force_on_blade(p, w, w_dot)
     }
@@ -1859,6 +1899,7 @@ impl BladeModel {
                 .structure
                 .drive(psi, w, 0.0, [inputs.pitch[0] + c[0], 0.0, 0.0]);
             d.downwash = downwash;
+            d.device_force = self.structure.device_static_force();
             d
         };
         self.structure
@@ -1884,19 +1925,26 @@ impl BladeModel {
     pub(crate) fn consistent_start(&mut self, inputs: &BladeInputs) -> Result<(), BladeError> {
         let n = self.structure.ndof;
         if let (Some((_, p)), None) = (&self.structure.device, &self.state.device) {
-            // At rest relative to the horn tip: the device starts unloaded.
+            // Moving with the horn tip and in its static equilibrium with it: the actuating
+            // mass where the tip is (k2 unloaded), the swashplate between the tip and its rest,
+            // k1 (x_c - w) + k_s x_c = 0, so the springs carry the static force
+            // -k1 k_s / (k1 + k_s) w of the steady start ([`Structure::device_static_force`]).
+            let controls = self.drive_now(inputs).controls;
             let (w, w_dot, _) = self
                 .structure
-                .horn_motion(&self.state.q, &self.state.qd)
+                .horn_motion(controls, &self.state.q, &self.state.qd)
                 .expect("the device");
             let t0 = self.state.time;
-            let engine =
+            let mut engine =
                 Device::new(*p, t0, &move |_: f64| (w, w_dot)).map_err(|e| BladeError::Device {
                     time: t0,
                     message: e.to_string(),
                 })?;
+            let mut start = *engine.state();
+            start.x_c = p.k1 * w / (p.k1 + p.support_stiffness);
+            engine.set_state(start);
             self.state.device = Some(DeviceRecord {
-                state: *engine.state(),
+                state: start,
                 grid_origin: t0,
             });
             self.device = Some((engine, t0));
@@ -2220,10 +2268,22 @@ impl BladeModel {
         };
         let lambda1 = self.next_inflow(&inputs, dt, t_start);
         let mut drive = self.drive_at(psi1, w1, wd1, &inputs, &self.controls, lambda1);
-        let device_start = self
-            .structure
-            .horn_motion(&self.state.q, &self.state.qd)
-            .map(|(w, w_dot, _)| (w, w_dot));
+        // The horn tip's motion relative to the swashplate's rest at the substep's start, with
+        // the rest of the start's control pitch (so that it continues the last substep's end).
+        let device_start = if self.structure.device.is_some() {
+            let (w0, wd0) = self.hub_at(&inputs, self.state.time, t_start);
+            let c = self.controls.pitch_at(self.state.azimuth, w0, wd0);
+            let p = inputs.pitch;
+            self.structure
+                .horn_motion(
+                    [p[0] + c[0], p[1] + c[1], p[2] + c[2]],
+                    &self.state.q,
+                    &self.state.qd,
+                )
+                .map(|(w, w_dot, _)| (w, w_dot))
+        } else {
+            None
+        };
         let hh = self.structure.hh_factor(psi1);
         let GenAlpha {
             am,
@@ -2262,7 +2322,7 @@ impl BladeModel {
                 // about the predictor's.
                 let (w, w_dot, _) = self
                     .structure
-                    .horn_motion(&self.work.q, &self.work.qd)
+                    .horn_motion(drive.controls, &self.work.q, &self.work.qd)
                     .expect("the device");
                 drive.device_force = self.device_fit(t1, start, (w, w_dot))?;
             }
@@ -2339,7 +2399,7 @@ impl BladeModel {
         loop {
             let (w, w_dot, jet) = self
                 .structure
-                .horn_motion(&self.work.q, &self.work.qd)
+                .horn_motion(drive.controls, &self.work.q, &self.work.qd)
                 .expect("the device");
             let (after, force) = self.device_response(t1, start, (w, w_dot))?;
             let [f0, kw, cw] = drive.device_force;

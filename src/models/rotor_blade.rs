@@ -4,6 +4,7 @@
 //!
 //! Glue only: the variable table (FMU.md names) and the mapping of values to the physics.
 
+use crate::blade::PitchRestraint;
 use crate::blade::aero::MAX_CONTROL_ANGLE;
 use crate::blade::hub::{ArticulatedHub, Hinge};
 use crate::blade::{AeroConfig, Mode, ModeKind, PitchControls};
@@ -11,10 +12,12 @@ use crate::blade::{
     BladeConfig, BladeError, BladeInputs, BladeModel, BladeOutputs, BladeState, ExternalLoads,
     RotorSpeed, STATION_COUNT, SectionProperties, SolverSettings, SpinUp,
 };
+use crate::device::DeviceParameters;
 use crate::fmi::logging::Logger;
 use crate::fmi::model::{DefaultExperiment, Model, ModelInfo, StepError, Values};
 use crate::fmi::serialization::{StateReader, StateWriter};
 use crate::fmi::variables::{EnumType, Kind, Variable};
+use crate::models::impedance_device;
 
 /// `rotor.speed_mode`.
 pub const SPEED_MODE: EnumType = EnumType {
@@ -54,6 +57,21 @@ const DEFAULT_PITCH_LINK_OFFSET: f64 = 0.03;
 /// A 10 cm horn toward the leading edge: with the lag hinge and bearing 5 cm beyond the flap
 /// hinge, a pitch-flap coupling tan delta3 = (F + L) / d = 0.5 (delta3 = 26.6 deg).
 const DEFAULT_PITCH_HORN_LENGTH: f64 = 0.1;
+
+/// `device.pitch_link`.
+pub const PITCH_LINK: EnumType = EnumType {
+    name: "PitchLinkType",
+    items: &[
+        (
+            "rigid",
+            "A rigid pitch link at the pitch horn's tip holds the root pitch (the classical blade)",
+        ),
+        (
+            "device",
+            "The impedance control device (device.*) in place of the link: the root pitch is an unknown held by the device's springs, its swashplate on the support spring device.support_stiffness",
+        ),
+    ],
+};
 
 /// `initial.state`.
 pub const INITIAL_STATE: EnumType = EnumType {
@@ -122,6 +140,10 @@ pub struct Refs {
     flap_hinge_damping: u32,
     lag_hinge_stiffness: u32,
     lag_damper: u32,
+    pitch_link_type: u32,
+    /// The first of the `device.*` parameters ([`impedance_device::parameter_variables`]).
+    device_first: u32,
+    device_engaged: u32,
     gravity: u32,
     speed_mode: u32,
     spinup_acceleration: u32,
@@ -400,6 +422,20 @@ pub fn table() -> (Vec<Variable>, Refs) {
         "N.m.s/rad",
         "Lag damper about the lag hinge (articulated hub; 0: none)",
     ));
+    r.pitch_link_type = b.add(
+        Variable::enumeration(
+            "device.pitch_link",
+            Kind::FixedParameter,
+            &PITCH_LINK,
+            "What holds the pitch horn's tip (articulated hub): a rigid pitch link, or the impedance control device",
+        )
+        .start(1),
+    );
+    let mut device_vars = impedance_device::parameter_variables().into_iter();
+    r.device_first = b.add(device_vars.next().expect("device.mode"));
+    for v in device_vars {
+        b.add(v);
+    }
     r.gravity = b.add(
         real_param(
             "environment.gravity",
@@ -668,7 +704,7 @@ pub fn table() -> (Vec<Variable>, Refs) {
         ];
     }
 
-    let scalars: [(&str, &'static str, &str, ScalarOutput); 37] = [
+    let scalars: [(&str, &'static str, &str, ScalarOutput); 48] = [
         ("rotor.omega", "rad/s", "Rotor speed Omega", |o| o.omega),
         (
             "rotor.azimuth",
@@ -797,7 +833,7 @@ pub fn table() -> (Vec<Variable>, Refs) {
         (
             "pitch_horn.displacement",
             "m",
-            "Height of the pitch horn's tip (the link's attachment, w_bl) above its place at zero hinge angles and pitch, hub Z (articulated hub with a pitch link; 0 otherwise)",
+            "Height of the pitch horn's tip (the link's or the device's attachment, w_bl) above its place at zero hinge angles and pitch, hub Z (articulated hub with a pitch horn; 0 otherwise)",
             |o| o.pitch_link.horn_displacement,
         ),
         (
@@ -809,8 +845,74 @@ pub fn table() -> (Vec<Variable>, Refs) {
         (
             "pitch_link.force",
             "N",
-            "Force of the pitch link on the swashplate, positive up (hub +Z): it holds the blade's moment about the pitch axis (articulated hub with a pitch link; 0 otherwise)",
+            "Force of the pitch link, or of the device, on the swashplate side, positive up (hub +Z): minus its force on the pitch horn (articulated hub with a pitch horn; 0 otherwise)",
             |o| o.pitch_link.force,
+        ),
+        (
+            "actuator.position",
+            "m",
+            "Actuating mass position x_a, hub Z (device.pitch_link = device; 0 otherwise)",
+            |o| o.device.actuator_position,
+        ),
+        (
+            "actuator.velocity",
+            "m/s",
+            "Actuating mass velocity dx_a/dt",
+            |o| o.device.actuator_velocity,
+        ),
+        (
+            "swashplate.position",
+            "m",
+            "Controlled mass (swashplate) position x_c, hub Z (device.pitch_link = device; 0 otherwise)",
+            |o| o.device.swashplate_position,
+        ),
+        (
+            "swashplate.velocity",
+            "m/s",
+            "Controlled mass (swashplate) velocity dx_c/dt",
+            |o| o.device.swashplate_velocity,
+        ),
+        (
+            "device.friction_force",
+            "N",
+            "Friction force F_f on the controlled mass (seed Eq. 14)",
+            |o| o.device.friction_force,
+        ),
+        (
+            "device.switch_indicator",
+            "m2/s2",
+            "State-switch indicator C = x_c' (x_a' - x_c') (seed Eq. 15)",
+            |o| o.device.switch_indicator,
+        ),
+        (
+            "device.force_on_blade",
+            "N",
+            "Force of the device's springs and dampers on the pitch horn's tip, positive up (hub +Z)",
+            |o| o.device.force_on_blade,
+        ),
+        (
+            "device.dissipated_energy",
+            "J",
+            "Energy dissipated by friction and the viscous dampers since the start",
+            |o| o.device.dissipated_energy,
+        ),
+        (
+            "device.friction_dissipated_energy",
+            "J",
+            "Energy dissipated by friction since the start",
+            |o| o.device.friction_dissipation,
+        ),
+        (
+            "device.work_on_blade",
+            "J",
+            "Work done on the blade by the device since the start (minus the pitch horn's work on the device)",
+            |o| o.device.work_on_blade,
+        ),
+        (
+            "device.stored_energy",
+            "J",
+            "Kinetic energy of the device's masses plus the energy of its springs",
+            |o| o.device.stored_energy,
         ),
         (
             "energy.kinetic",
@@ -868,6 +970,11 @@ pub fn table() -> (Vec<Variable>, Refs) {
         let vr = b.add(Variable::real(name, Kind::Output, unit, desc));
         r.scalar_outputs.push((vr, f));
     }
+    r.device_engaged = b.add(Variable::boolean(
+        "device.engaged",
+        Kind::Output,
+        "Whether the device's friction contact is engaged (device.pitch_link = device)",
+    ));
     let per_station: [(&str, &'static str, &str, StationOutput); 16] = [
         ("flap", "m", "Flap deflection w", |o, k| o.stations[k].flap),
         ("lag", "m", "Lag deflection v", |o, k| o.stations[k].lag),
@@ -977,10 +1084,22 @@ pub struct RotorBlade {
     spin_up: SpinUp,
 }
 
-fn config(values: &Values, r: &Refs) -> BladeConfig {
+fn config(values: &Values, r: &Refs) -> Result<BladeConfig, String> {
     let v = |vr: u32| values.real(vr);
     let defaults = BladeConfig::default();
-    BladeConfig {
+    let with_device = values.integer(r.pitch_link_type) == 2;
+    if with_device && values.integer(r.hub_type) != 2 {
+        return Err(
+            "device.pitch_link = device needs hub.type = articulated (the device acts on the pitch horn of the articulated hub)"
+                .into(),
+        );
+    }
+    let device = if with_device {
+        impedance_device::parameters_from(values, r.device_first)?
+    } else {
+        DeviceParameters::default()
+    };
+    Ok(BladeConfig {
         length: v(r.length),
         section: SectionProperties {
             mass_per_length: v(r.mass_per_length),
@@ -1018,7 +1137,10 @@ fn config(values: &Values, r: &Refs) -> BladeConfig {
                 damping: v(r.lag_damper),
                 locked: false,
             },
-            pitch_restraint: Default::default(),
+            pitch_restraint: match values.integer(r.pitch_link_type) {
+                2 => PitchRestraint::Device(device),
+                _ => PitchRestraint::Rigid,
+            },
         }),
         gravity: v(r.gravity),
         solver: SolverSettings {
@@ -1027,7 +1149,7 @@ fn config(values: &Values, r: &Refs) -> BladeConfig {
             newton_tolerance: v(r.newton_tolerance),
             ..defaults.solver
         },
-    }
+    })
 }
 
 fn aero_config(values: &Values, r: &Refs) -> AeroConfig {
@@ -1062,7 +1184,7 @@ impl RotorBlade {
     /// The model with its parameters, before any initial state.
     fn build(values: &Values) -> Result<Self, String> {
         let refs = table().1;
-        let mut blade = BladeModel::with_aero(config(values, &refs), aero_config(values, &refs))
+        let mut blade = BladeModel::with_aero(config(values, &refs)?, aero_config(values, &refs))
             .map_err(|e| e.to_string())?;
         let controls = controls(values, &refs);
         blade.set_controls(controls).map_err(|e| e.to_string())?;
@@ -1181,6 +1303,7 @@ impl Model for RotorBlade {
             values.set_integer(*kind, kind_value);
         }
         let o = self.blade.outputs();
+        values.set_boolean(self.refs.device_engaged, o.device.engaged);
         for (vr, f) in &self.refs.scalar_outputs {
             values.set_real(*vr, f(&o));
         }
