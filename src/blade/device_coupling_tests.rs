@@ -4,11 +4,13 @@
 
 #![allow(clippy::field_reassign_with_default)] // configs read best as default + changes
 
-use super::aero::AeroConfig;
+use super::aero::{AeroConfig, PitchControls};
 use super::hub::{ArticulatedHub, Hinge, PitchRestraint};
-use super::model::{BladeConfig, Structure};
+use super::kinematics::RotorSpeed;
+use super::loads::DeviceOutputs;
+use super::model::{BladeConfig, BladeInputs, BladeModel, BladeState, Structure};
 use super::testing::{assert_jacobians_match_finite_differences, sample_state};
-use crate::device::DeviceParameters;
+use crate::device::{Device, DeviceParameters};
 
 /// The seed blade on an articulated hub: flap hinge 5 cm from the shaft, lag hinge 3 cm
 /// further with a damper, the pitch bearing and a 5 cm leading-edge horn 4 cm beyond it.
@@ -47,4 +49,202 @@ fn device_jacobian_matches_finite_differences() {
     drive.device_force = [12.0, -2.3e6, -40.0];
     let state = sample_state(st.ndof);
     assert_jacobians_match_finite_differences(&st, &drive, &state, true);
+}
+
+fn hover(omega: f64) -> BladeInputs {
+    BladeInputs {
+        rotor: RotorSpeed::Input {
+            omega,
+            omega_dot: 0.0,
+        },
+        ..BladeInputs::default()
+    }
+}
+
+/// The switched device (friction capacity 1 N, the other parameters the defaults) on the seed
+/// blade at 206 rad/s in hover with 0.1 rad collective, excited by a 4/rev tip flap force of
+/// 3 N (131 Hz, between the unlocked 55 Hz and locked 217 Hz resonances; an input sampled at
+/// each 1 ms step's middle, see [`run`]): the horn tip moves ~20 um, the device's force reaches
+/// a few N and the contact keeps switching. (The model's higher-harmonic lift `aero.hh_*`
+/// loads only the elastic rows, not the hinges', so it is not used on the articulated hub.)
+fn switched_case() -> (BladeModel, BladeInputs, DeviceParameters) {
+    let params = DeviceParameters {
+        friction_capacity: 1.0,
+        ..DeviceParameters::default()
+    };
+    let cfg = articulated(8, PitchRestraint::Device(params));
+    let aero = AeroConfig {
+        enabled: true,
+        ..AeroConfig::default()
+    };
+    let mut m = BladeModel::with_aero(cfg, aero).unwrap();
+    m.set_controls(PitchControls {
+        collective: 0.1,
+        ..PitchControls::default()
+    })
+    .unwrap();
+    let inputs = hover(206.0);
+    m.initialize_steady(0.0, &inputs).unwrap();
+    (m, inputs, params)
+}
+
+/// One coupled step's record: time, horn tip height and rate, and the device's outputs.
+struct Sample {
+    time: f64,
+    horn: (f64, f64),
+    device: DeviceOutputs,
+}
+
+fn sample(m: &BladeModel) -> Sample {
+    let o = m.outputs();
+    Sample {
+        time: o.time,
+        horn: (o.pitch_link.horn_displacement, o.pitch_link.horn_velocity),
+        device: o.device,
+    }
+}
+
+/// Runs `steps` communication steps of 1 ms with the 4/rev tip force of [`switched_case`]
+/// (3 N cos 4 psi at the step's middle); the samples include the start.
+fn run(m: &mut BladeModel, inputs: &mut BladeInputs, steps: usize) -> Vec<Sample> {
+    let mut samples = vec![sample(m)];
+    for _ in 0..steps {
+        let t = m.state().time;
+        let psi = m.state().azimuth + 0.5e-3 * 206.0;
+        inputs.loads.tip_flap = 3.0 * (4.0 * psi).cos();
+        m.step(t, 1e-3, inputs).unwrap();
+        samples.push(sample(m));
+    }
+    samples
+}
+
+fn toggles(samples: &[Sample]) -> usize {
+    samples
+        .windows(2)
+        .filter(|p| p[0].device.engaged != p[1].device.engaged)
+        .count()
+}
+
+/// Issue 6 (b): the coupled device is the stand-alone device driven by the horn tip's motion.
+/// The horn tip's height and rate at the ends of every internal step of a switching coupled
+/// run (halved substeps included), fed to a fresh `Device` with the same parameters over the
+/// same steps (its base known only at the step ends, which it interpolates by the cubic
+/// Hermite as the coupling's base does), give the same swashplate position and friction
+/// dissipation, step by step and at the communication points. The coupling steps the device
+/// with exactly these arguments, so they agree to round-off: here to 1e-12 of their range.
+#[test]
+fn coupled_device_matches_the_stand_alone_device() {
+    let (mut m, mut inputs, params) = switched_case();
+    m.log_device_steps(true);
+    let samples = run(&mut m, &mut inputs, 400);
+    let steps = m.take_device_steps();
+    let switches = toggles(&samples);
+    assert!(switches > 20, "the device must switch: {switches} toggles");
+    assert!(steps.len() >= 400, "{} device steps", steps.len());
+    let solver_step = m.config().solver.step;
+    let mut alone = Device::new(params, samples[0].time, &|_: f64| samples[0].horn).unwrap();
+    let (mut dx, mut dd, mut range, mut dissipation) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
+    let mut next = samples.iter().skip(1).peekable();
+    for step in &steps {
+        let base = |t: f64| {
+            if (t - step.t0).abs() < (t - step.t1).abs() {
+                step.start
+            } else {
+                step.end
+            }
+        };
+        alone
+            .step(step.t0, step.t1 - step.t0, solver_step, &base)
+            .unwrap();
+        let s = alone.state();
+        range = range.max(s.x_c.abs());
+        dissipation = dissipation.max(s.friction_dissipation);
+        if let Some(b) = next.next_if(|b| b.time == step.t1) {
+            assert_eq!(b.horn, step.end);
+            dx = dx.max((s.x_c - b.device.swashplate_position).abs());
+            dd = dd.max((s.friction_dissipation - b.device.friction_dissipation).abs());
+        }
+    }
+    assert!(next.next().is_none(), "every communication point compared");
+    println!(
+        "{switches} toggles; swashplate |x_c| <= {range:.3e} m, difference {dx:.2e} m; \
+         friction dissipation {dissipation:.4e} J, difference {dd:.2e} J"
+    );
+    assert!(range > 1e-5 && dissipation > 0.0);
+    assert!(dx <= 1e-12 * range, "swashplate differs by {dx:e} m");
+    assert!(dd <= 1e-12 * dissipation, "dissipation differs by {dd:e} J");
+}
+
+/// Issue 6 (c): energy bookkeeping of the coupled device. The work the horn does on the device
+/// (minus the device's work on the blade) equals the change of the device's stored energy plus
+/// its dissipation within 1% (the device integrates all three exactly, so the balance holds to
+/// rounding); friction dissipates (positive) in switched mode. And, from the blade's side, the
+/// trapezoidal sum of the device's force times the horn tip's rate over the steps agrees with
+/// the device's exact work within 15%: the force kinks at the contact events inside the steps,
+/// which the end-of-step samples (~7.6 per 4/rev period) cannot resolve (measured: 11%); this
+/// holds the sign and size of the coupling's work, the first balance its exactness.
+#[test]
+fn coupled_device_energy_balance() {
+    let (mut m, mut inputs, _) = switched_case();
+    let samples = run(&mut m, &mut inputs, 400);
+    let (first, last) = (&samples[0].device, &samples[samples.len() - 1].device);
+    let base_work = -(last.work_on_blade - first.work_on_blade);
+    let stored = last.stored_energy - first.stored_energy;
+    let dissipated = last.dissipated_energy - first.dissipated_energy;
+    let friction = last.friction_dissipation - first.friction_dissipation;
+    let imbalance = base_work - stored - dissipated;
+    let blade_side: f64 = samples
+        .windows(2)
+        .map(|p| {
+            let power = |s: &Sample| s.device.force_on_blade * s.horn.1;
+            0.5 * (power(&p[0]) + power(&p[1])) * (p[1].time - p[0].time)
+        })
+        .sum();
+    println!(
+        "base work {base_work:.6e} J = stored {stored:.6e} + dissipated {dissipated:.6e} \
+         (friction {friction:.6e}); imbalance {imbalance:.2e} J; blade-side trapezoid of the \
+         work on the blade {blade_side:.6e} J vs {:.6e} J",
+        -base_work
+    );
+    assert!(friction > 0.0, "friction must dissipate: {friction:e} J");
+    assert!(
+        imbalance.abs() <= 0.01 * base_work.abs().max(dissipated),
+        "imbalance {imbalance:e} J"
+    );
+    assert!(
+        (blade_side + base_work).abs() <= 0.15 * base_work.abs(),
+        "blade side {blade_side:e} J, device {:e} J",
+        -base_work
+    );
+}
+
+/// FMU get/set state: a saved state restored into a fresh model (and into the same one)
+/// continues bit for bit through switching, with the device's state in the flat vector.
+#[test]
+fn device_state_round_trip_is_bit_exact() {
+    let (mut m, mut inputs, _) = switched_case();
+    run(&mut m, &mut inputs, 60);
+    let saved = m.state().to_vec();
+    let t = m.state().time;
+    // The restored models take the inputs of the last step with `set_inputs`, which do not
+    // reload the external loads; a change of inputs at the restart does, on both.
+    let mut quiet = inputs;
+    quiet.loads.tip_flap = 0.0;
+    m.step(t, 0.04, &quiet).unwrap();
+    let first = m.state().clone();
+    assert!(first.device.is_some());
+    let (mut other, _, _) = switched_case();
+    other.set_inputs(inputs);
+    other.restore_controls(m.controls()).unwrap();
+    other
+        .set_state(BladeState::from_slice(&saved, other.dof_count()).unwrap())
+        .unwrap();
+    other.step(t, 0.04, &quiet).unwrap();
+    assert_eq!(&first, other.state());
+    m.set_inputs(inputs);
+    m.set_state(BladeState::from_slice(&saved, m.dof_count()).unwrap())
+        .unwrap();
+    m.step(t, 0.04, &quiet).unwrap();
+    assert_eq!(&first, m.state());
+    assert!(BladeState::from_slice(&saved[..saved.len() - 1], m.dof_count()).is_err());
 }

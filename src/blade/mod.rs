@@ -59,8 +59,8 @@ pub use linearize::{Linearization, Mode, ModeKind};
 pub use loads::DeviceOutputs;
 pub use loads::{BladeOutputs, STATION_COUNT};
 pub use model::{
-    BladeConfig, BladeInputs, BladeModel, BladeState, DeviceRecord, ExternalLoads, SolverSettings,
-    StepReport,
+    BladeConfig, BladeInputs, BladeModel, BladeState, DeviceRecord, DeviceStep, ExternalLoads,
+    SolverSettings, StepReport,
 };
 pub use section::SectionProperties;
 

@@ -1486,6 +1486,19 @@ pub struct BladeModel {
     /// grid; the device's state lives in `state.device`.
     device: Option<(Device, f64)>,
     device_refits: usize,
+    /// The device's internal steps, when logging is on ([`BladeModel::log_device_steps`]).
+    device_log: Option<Vec<DeviceStep>>,
+}
+
+/// One internal step of the device at the horn tip: from `t0` to `t1` (s) with the horn tip's
+/// height and rate `(w, w')` (m, m/s) at the two ends, which the device interpolates by the
+/// cubic Hermite.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DeviceStep {
+    pub t0: f64,
+    pub t1: f64,
+    pub start: (f64, f64),
+    pub end: (f64, f64),
 }
 
 /// The horn tip's height over a substep `[t0, t1]` as the device sees it: the cubic Hermite
@@ -1585,6 +1598,7 @@ impl BladeModel {
             halvings: 0,
             device: None,
             device_refits: 0,
+            device_log: None,
         })
     }
 
@@ -1712,6 +1726,21 @@ impl BladeModel {
             d.device_force = [self.device_force_now(), 0.0, 0.0];
         }
         d
+    }
+
+    /// Turns the log of the device's internal steps on (kept until
+    /// [`take_device_steps`](Self::take_device_steps)) or off. The steps of a
+    /// [`step`](Self::step) that fails stay in it.
+    pub fn log_device_steps(&mut self, enabled: bool) {
+        self.device_log = enabled.then(|| self.device_log.take().unwrap_or_default());
+    }
+
+    /// The device's internal steps since logging was turned on or last taken.
+    pub fn take_device_steps(&mut self) -> Vec<DeviceStep> {
+        self.device_log
+            .as_mut()
+            .map(std::mem::take)
+            .unwrap_or_default()
     }
 
     /// The device's force on the horn tip at the state (N, hub +Z; 0 without the device).
@@ -2316,6 +2345,14 @@ impl BladeModel {
             let arm = jet.gradient.iter().fold(0.0f64, |a, g| a.max(g.abs()));
             let mismatch = (force - (f0 + kw * w + cw * w_dot)).abs() * arm;
             if mismatch <= tol_moment || refits == MAX_DEVICE_REFITS {
+                if let Some(log) = self.device_log.as_mut() {
+                    log.push(DeviceStep {
+                        t0: self.state.time,
+                        t1,
+                        start,
+                        end: (w, w_dot),
+                    });
+                }
                 self.state
                     .device
                     .as_mut()
