@@ -10,7 +10,7 @@ use super::kinematics::RotorSpeed;
 use super::loads::DeviceOutputs;
 use super::model::{BladeConfig, BladeInputs, BladeModel, BladeState, Structure};
 use super::testing::{assert_jacobians_match_finite_differences, sample_state};
-use crate::device::{Device, DeviceParameters};
+use crate::device::{Device, DeviceMode, DeviceParameters};
 
 /// The seed blade on an articulated hub: flap hinge 5 cm from the shaft, lag hinge 3 cm
 /// further with a damper, the pitch bearing and a 5 cm leading-edge horn 4 cm beyond it.
@@ -247,4 +247,169 @@ fn device_state_round_trip_is_bit_exact() {
     m.step(t, 0.04, &quiet).unwrap();
     assert_eq!(&first, m.state());
     assert!(BladeState::from_slice(&saved[..saved.len() - 1], m.dof_count()).is_err());
+}
+
+/// Issue 6 (a), with the physics of seed Eq. 14: the device's masses float (nothing grounds
+/// the swashplate), so the device holds no static pitch and a stiff, light, locked device
+/// cannot stand for the rigid link in a steady state (see the next test). A stiff, *heavy*
+/// locked device can, over a window: started from the rigid link's steady hover (seed blade,
+/// 206 rad/s, 0.1 rad collective) with its springs preloaded by the link's force `P`, the
+/// blade is in equilibrium and the device's masses `M` accelerate at `P / M`, so the horn
+/// tip sinks by `P t^2 / (2 M)` and the springs (k1 + k2 = 2e8 N/m) give `|dP| / (k1 + k2)`
+/// more. Over 0.1 s the root pitch and hinge angles follow the rigid link's within three
+/// times `(P t^2 / (2 M) + |P| / (k1 + k2)) / (dZ/dtheta)` plus 1e-6 rad (the Newton
+/// tolerance's share), and the pitch does sink by at least a third of the estimate (the
+/// masses' drift is what separates the two). The run also times both (printed).
+#[test]
+fn stiff_heavy_locked_device_holds_the_rigid_links_pitch() {
+    let aero = AeroConfig {
+        enabled: true,
+        ..AeroConfig::default()
+    };
+    let controls = PitchControls {
+        collective: 0.1,
+        ..PitchControls::default()
+    };
+    let inputs = hover(206.0);
+    let mut rigid = BladeModel::with_aero(articulated(8, PitchRestraint::Rigid), aero).unwrap();
+    rigid.set_controls(controls).unwrap();
+    rigid.initialize_steady(0.0, &inputs).unwrap();
+    let (stiffness, mass) = (1e8, 1e4);
+    let params = DeviceParameters {
+        mode: DeviceMode::Locked,
+        actuating_mass: mass,
+        controlled_mass: mass,
+        k1: stiffness,
+        k2: stiffness,
+        c1: 0.0,
+        c2: 0.0,
+        friction_capacity: f64::INFINITY,
+        ..DeviceParameters::default()
+    };
+    let mut device =
+        BladeModel::with_aero(articulated(8, PitchRestraint::Device(params)), aero).unwrap();
+    device.set_controls(controls).unwrap();
+    device.initialize_steady(0.0, &inputs).unwrap();
+    // The rigid link's state, with its root pitch as the unknown.
+    let pitch = rigid.outputs().pitch_link.root_pitch;
+    let mut st = device.state().clone();
+    let r = rigid.state();
+    let nr = r.q.len();
+    st.q[..nr].copy_from_slice(&r.q);
+    st.qd[..nr].copy_from_slice(&r.qd);
+    st.q[nr] = pitch;
+    st.qd[nr] = 0.0;
+    st.inflow = r.inflow;
+    // The link's force: the one whose moment about the pitch axis holds the loads'.
+    let drive = {
+        let mut d = device.drive_now(&inputs);
+        d.device_force = [0.0; 3];
+        d
+    };
+    let structure = &device.structure;
+    let mut f = vec![0.0; st.q.len()];
+    let zero = vec![0.0; st.q.len()];
+    structure.forces(&drive, &st.q, &st.qd, &zero, &mut f);
+    let (w, w_dot, jet) = structure.horn_motion(&st.q, &st.qd).unwrap();
+    let z_theta = jet.gradient[2];
+    let force = f[nr] / z_theta;
+    let record = st.device.as_mut().unwrap();
+    let stretch = force / (params.k1 + params.k2);
+    record.state.x_a = w + stretch;
+    record.state.x_c = w + stretch;
+    record.state.v_a = w_dot;
+    record.state.v_c = w_dot;
+    device.set_state(st).unwrap();
+    device.consistent_start(&inputs).unwrap();
+    assert!((device.device_force_now() - force).abs() <= 1e-9 * force.abs());
+    let (mut worst, mut worst_hinge) = (0.0f64, 0.0f64);
+    let steps = 100;
+    let (mut rigid_time, mut device_time) = (0.0, 0.0);
+    let (mut rigid_iterations, mut device_iterations) = (0, 0);
+    for k in 0..steps {
+        let t = k as f64 * 1e-3;
+        let clock = std::time::Instant::now();
+        rigid_iterations += rigid.step(t, 1e-3, &inputs).unwrap().newton_iterations;
+        rigid_time += clock.elapsed().as_secs_f64();
+        let clock = std::time::Instant::now();
+        device_iterations += device.step(t, 1e-3, &inputs).unwrap().newton_iterations;
+        device_time += clock.elapsed().as_secs_f64();
+        let (a, b) = (rigid.outputs(), device.outputs());
+        worst = worst.max((a.pitch_link.root_pitch - b.pitch_link.root_pitch).abs());
+        worst_hinge = worst_hinge
+            .max((a.hinge.flap - b.hinge.flap).abs())
+            .max((a.hinge.lag - b.hinge.lag).abs());
+    }
+    let t = steps as f64 * 1e-3;
+    let total = params.actuating_mass + params.controlled_mass;
+    let sink = force.abs() * t * t / (2.0 * total);
+    let compliance = force.abs() / (params.k1 + params.k2);
+    let tol = 3.0 * (sink + compliance) / z_theta.abs() + 1e-6;
+    let o = rigid.outputs();
+    println!(
+        "link force {force:.4} N (dZ/dtheta {z_theta:.4e} m), root pitch {pitch:.6} rad, \
+         flap {:.6} rad: pitch differs by {worst:.3e} rad, hinges by {worst_hinge:.3e} rad; \
+         tolerance {tol:.3e} rad (sink {sink:.2e} m, compliance {compliance:.2e} m)",
+        o.hinge.flap
+    );
+    println!(
+        "per step: rigid {:.1} us ({rigid_iterations} iterations), device {:.1} us \
+         ({device_iterations} iterations)",
+        1e6 * rigid_time / steps as f64,
+        1e6 * device_time / steps as f64
+    );
+    assert!(force.abs() > 1.0, "the link must carry a load: {force} N");
+    assert!(
+        worst >= sink / z_theta.abs() / 3.0,
+        "no sink: {worst:e} rad"
+    );
+    assert!(
+        worst <= tol,
+        "pitch differs by {worst:e} rad (tolerance {tol:e})"
+    );
+    assert!(
+        worst_hinge <= tol,
+        "hinges differ by {worst_hinge:e} rad (tolerance {tol:e})"
+    );
+}
+
+/// The other side of (a): a light, stiff, locked device (the defaults' masses, springs 1e8
+/// N/m) holds no static pitch, for its masses float. The steady hover with the 0.1 rad
+/// collective keeps the pitch the blade's own moments balance (near zero here: the propeller
+/// moment pulls the seed section flat, its aerodynamic centre is on the elastic axis), where
+/// the rigid link holds 0.086 rad.
+#[test]
+fn floating_device_holds_no_static_pitch() {
+    let aero = AeroConfig {
+        enabled: true,
+        ..AeroConfig::default()
+    };
+    let params = DeviceParameters {
+        mode: DeviceMode::Locked,
+        k1: 1e8,
+        k2: 1e8,
+        friction_capacity: f64::INFINITY,
+        ..DeviceParameters::default()
+    };
+    let inputs = hover(206.0);
+    let mut pitch = [0.0; 2];
+    for (k, restraint) in [PitchRestraint::Rigid, PitchRestraint::Device(params)]
+        .into_iter()
+        .enumerate()
+    {
+        let mut m = BladeModel::with_aero(articulated(8, restraint), aero).unwrap();
+        m.set_controls(PitchControls {
+            collective: 0.1,
+            ..PitchControls::default()
+        })
+        .unwrap();
+        m.initialize_steady(0.0, &inputs).unwrap();
+        pitch[k] = m.outputs().pitch_link.root_pitch;
+    }
+    println!(
+        "steady root pitch: rigid link {:.6} rad, device {:.3e} rad",
+        pitch[0], pitch[1]
+    );
+    assert!(pitch[0] > 0.05);
+    assert!(pitch[1].abs() < 1e-3);
 }
