@@ -759,7 +759,11 @@ impl Structure {
             let wr = drive_at(0.0).rotor[0] * p.radius;
             let drive = drive_at(lambda * wr);
             self.solve_static(&drive, f_ext, q, tol)?;
-            let next = self.momentum_inflow(&drive, q, &zero);
+            // The thrust of the solved state: its hinge angles and root pitch (the drive's are
+            // those of zero hinge angles and the controls).
+            let mut at_state = drive;
+            self.at_hinges(&mut at_state, q, &zero, &zero);
+            let next = self.momentum_inflow(&at_state, q, &zero);
             let done = (next - lambda).abs() <= 1e-12 * (1.0 + lambda.abs());
             lambda = next;
             if done {
@@ -1535,6 +1539,19 @@ pub struct BladeModel {
     /// grid; the device's state lives in `state.device`.
     device: Option<(Device, f64)>,
     device_refits: usize,
+    /// The device's internal steps, when logging is on ([`BladeModel::log_device_steps`]).
+    device_log: Option<Vec<DeviceStep>>,
+}
+
+/// One internal step of the device at the horn tip: from `t0` to `t1` (s) with the horn tip's
+/// height and rate `(w, w')` (m, m/s) at the two ends, which the device interpolates by the
+/// cubic Hermite.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DeviceStep {
+    pub t0: f64,
+    pub t1: f64,
+    pub start: (f64, f64),
+    pub end: (f64, f64),
 }
 
 /// The horn tip's height over a substep `[t0, t1]` as the device sees it: the cubic Hermite
@@ -1634,6 +1651,7 @@ impl BladeModel {
             halvings: 0,
             device: None,
             device_refits: 0,
+            device_log: None,
         })
     }
 
@@ -1761,6 +1779,21 @@ impl BladeModel {
             d.device_force = [self.device_force_now(d.controls), 0.0, 0.0];
         }
         d
+    }
+
+    /// Turns the log of the device's internal steps on (kept until
+    /// [`take_device_steps`](Self::take_device_steps)) or off. The steps of a
+    /// [`step`](Self::step) that fails stay in it.
+    pub fn log_device_steps(&mut self, enabled: bool) {
+        self.device_log = enabled.then(|| self.device_log.take().unwrap_or_default());
+    }
+
+    /// The device's internal steps since logging was turned on or last taken.
+    pub fn take_device_steps(&mut self) -> Vec<DeviceStep> {
+        self.device_log
+            .as_mut()
+            .map(std::mem::take)
+            .unwrap_or_default()
     }
 
     /// The device's force on the horn tip at the state (N, hub +Z; 0 without the device), with
@@ -2406,6 +2439,14 @@ impl BladeModel {
             let arm = jet.gradient.iter().fold(0.0f64, |a, g| a.max(g.abs()));
             let mismatch = (force - (f0 + kw * w + cw * w_dot)).abs() * arm;
             if mismatch <= tol_moment || refits == MAX_DEVICE_REFITS {
+                if let Some(log) = self.device_log.as_mut() {
+                    log.push(DeviceStep {
+                        t0: self.state.time,
+                        t1,
+                        start,
+                        end: (w, w_dot),
+                    });
+                }
                 self.state
                     .device
                     .as_mut()
