@@ -2265,7 +2265,10 @@ impl BladeModel {
                     .expect("the device");
                 drive.device_force = self.device_fit(t1, start, (w, w_dot))?;
             }
-            if (needs_refresh && attempt == 0) || attempt == 1 {
+            // A device whose one-step stiffness moved (its contact state changed) makes the
+            // iteration matrix's pitch row wrong by the ratio, which diverges beyond two.
+            let stale = device_start.is_some() && self.device_matrix_stale(&drive, dt);
+            if ((needs_refresh || stale) && attempt == 0) || attempt == 1 {
                 let anchor = TangentAnchor {
                     q: self.work.q.clone(),
                     qd: self.work.qd.clone(),
@@ -2311,6 +2314,22 @@ impl BladeModel {
             }
         }
         unreachable!("the second attempt returns")
+    }
+
+    /// Whether the iteration matrix's device stiffness (its anchor's fit, `kw + cw gamma' /
+    /// beta'` of a substep `dt`) differs from `drive`'s by more than a quarter: modified Newton
+    /// contracts by about that ratio in the pitch row, which the device's springs dominate.
+    fn device_matrix_stale(&self, drive: &Drive, dt: f64) -> bool {
+        let Some(anchor) = &self.state.anchor else {
+            return true;
+        };
+        let (bp, gp) = self.coeffs.derivatives(dt);
+        let stiffness = |f: [f64; 3]| f[1] + f[2] * gp / bp;
+        let (old, new) = (
+            stiffness(anchor.drive.device_force),
+            stiffness(drive.device_force),
+        );
+        (new - old).abs() > 0.25 * old.abs().max(new.abs())
     }
 
     /// After Newton converged with the device's fitted force: steps the device exactly with the
@@ -2363,6 +2382,18 @@ impl BladeModel {
             refits += 1;
             self.device_refits += 1;
             drive.device_force = self.device_fit(t1, start, (w, w_dot))?;
+            if self.device_matrix_stale(drive, dt) {
+                let anchor = TangentAnchor {
+                    q: self.work.q.clone(),
+                    qd: self.work.qd.clone(),
+                    qdd: self.work.qdd.clone(),
+                    drive: *drive,
+                    dt,
+                };
+                self.build_iteration(&anchor)?;
+                self.state.anchor = Some(anchor);
+                self.state.newton_eta = 1.0;
+            }
             iterations += self.newton(drive, hh, dt, t1)?;
         }
     }
