@@ -198,3 +198,52 @@ fn pitch_flap_coupling_of_the_pitch_link_stiffens_flapping() {
         }
     }
 }
+
+/// The N/rev excitation `aero.hh_*` (flap load `A (r/R)^2 cos(N psi + phase)`) also drives
+/// the hinges: its moment about the flap hinge is `int A (r/R)^2 (r - E*) dr` over the blade
+/// (r from the shaft, the hinge at E*), here by a 2000-interval Simpson sum (the element
+/// quadrature is exact for this cubic, so to round-off: 1e-12), with the sign of an upward tip
+/// load's; about the lag hinge (vertical at zero angles) an upward load has no moment.
+#[test]
+fn higher_harmonic_load_moves_the_hinges() {
+    let e = 0.05;
+    let cfg = rigid_hinged(e, false);
+    let aero = AeroConfig {
+        hh_amplitude: 2.0,
+        ..AeroConfig::default()
+    };
+    let st = super::model::Structure::with_aero(&cfg, &aero);
+    let (r0, tip) = (cfg.root_radius(), cfg.root_radius() + cfg.length);
+    let n = 2000;
+    let h = (tip - r0) / n as f64;
+    let f = |r: f64| 2.0 * (r / tip).powi(2) * (r - e);
+    let simpson: f64 = (0..=n)
+        .map(|k| {
+            let w = if k == 0 || k == n {
+                1.0
+            } else if k % 2 == 1 {
+                4.0
+            } else {
+                2.0
+            };
+            w * f(r0 + k as f64 * h)
+        })
+        .sum::<f64>()
+        * h
+        / 3.0;
+    let i = st.element_dofs;
+    let mut tip_load = vec![0.0; st.ndof];
+    let loads = super::model::ExternalLoads {
+        tip_flap: 1.0,
+        ..Default::default()
+    };
+    st.external_forces(&loads, &mut tip_load);
+    println!(
+        "hh flap hinge moment {:.12} N m, Simpson {simpson:.12}; lag {:.1e}",
+        st.hh_shape[i],
+        st.hh_shape[i + 1]
+    );
+    assert!(tip_load[i] > 0.0);
+    assert!((st.hh_shape[i] / simpson - 1.0).abs() < 1e-12);
+    assert!(st.hh_shape[i + 1].abs() < 1e-12 * simpson);
+}

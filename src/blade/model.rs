@@ -667,7 +667,7 @@ impl Structure {
                 }
             }
         }
-        Self {
+        let mut structure = Self {
             sc: SectionConstants::new(&config.section, config.structural_damping),
             elements,
             ndof,
@@ -686,7 +686,22 @@ impl Structure {
             hh_shape,
             hh_harmonic: aero.hh_harmonic as f64,
             hh_phase: aero.hh_phase,
+        };
+        if !structure.hh_shape.is_empty() {
+            // The load's moments about the hinges (articulated hub), as for the external loads.
+            let amplitude = aero.hh_amplitude;
+            let mut shape = std::mem::take(&mut structure.hh_shape);
+            structure.add_hinge_moments(
+                |x| {
+                    let r = (root_radius + x) / radius;
+                    (0.0, amplitude * r * r)
+                },
+                (0.0, 0.0),
+                &mut shape,
+            );
+            structure.hh_shape = shape;
         }
+        structure
     }
 
     /// The factor `cos(N psi + phase)` of the higher-harmonic load at azimuth `psi`.
