@@ -42,6 +42,7 @@ demo: venv fmu
 	mkdir -p results
 	cargo run --release --example campbell -- results/campbell.csv
 	$(PY) examples/campbell_plot.py results/campbell.csv
+	$(PY) examples/device_hover.py
 
 # pytest exits 5 when it collects no test: a failure here, not a pass (and make stops on it).
 test: fmu venv
