@@ -5,10 +5,14 @@ in its place (unlocked, locked, switched), side by side, through dist/RotorBlade
 Case: 206 rad/s (rotor.speed_mode = input) from the steady hover (initial.state = steady) at 0.1 rad collective,
 4 blades' inflow, lag hinge spring 50 N m/rad and damper 5 N m s/rad; an N/rev flap load aero.hh_amplitude
 (x/R)^2 cos(N psi) (default 2000 N/m at 4/rev, 131 Hz) stands for the vibratory airloads. The device has the
-defaults of the ImpedanceDevice FMU but a friction capacity of 6 N (the horn tip moves some 10-100 um here, not
-the 1 mm the defaults were chosen for) and a support spring of 2.75e5 N/m with 20 N s/m from the swashplate to
+defaults of the ImpedanceDevice FMU but a friction capacity of 2 N (the horn tip moves some 10-100 um here, not
+the 1 mm the defaults were chosen for: from 2.5 N up the locked contact no longer slips) and a support spring of 2.75e5 N/m with 20 N s/m from the swashplate to
 the frame (the servos; without it the swashplate floats and the blade cannot hold its collective), which puts
 the unlocked swashplate's resonance at sqrt((k1 + k_s) / m_c) / (2 pi) = 100 Hz, below the 4/rev excitation.
+
+solver.step and the communication step are 0.25 ms: at the default 1 ms the 4/rev load (omega h = 0.82) is
+resolved too coarsely for its N/rev loads (12% off for the rigid link), and the switched device's response
+changes with the step.
 
 What is compared, over whole revolutions after --settle seconds, by a least-squares fit of cos, sin and a constant
 at the excitation harmonic (over whole periods of uniform samples it is the discrete Fourier coefficient):
@@ -20,7 +24,7 @@ at the excitation harmonic (over whole periods of uniform samples it is the disc
 Writes, under results/ (or --output-dir): device_hover.csv (one row per mode), device_hover_time.csv (the last
 revolutions of every mode), device_hover.png (time histories side by side and the N/rev amplitudes).
 
-  python examples/device_hover.py                       # 1 s per mode
+  python examples/device_hover.py                       # 1 s per mode, about 10 s in all
   python examples/device_hover.py --harmonic 3 --amplitude 1000 --set device.friction_capacity=20
 """
 
@@ -51,8 +55,10 @@ COLLECTIVE = 0.1  # rad
 MODES = ["rigid", "unlocked", "locked", "switched"]
 SERIES = ["rotor.azimuth", "pitch_link.force", "swashplate.position", "swashplate.velocity", "root.pitch",
           "hinge.flap", "pitch_horn.displacement", "device.friction_dissipated_energy", "device.engaged"]
-CASE = {"device.friction_capacity": 6.0, "device.support_stiffness": 2.75e5, "device.support_damping": 20.0,
-        "hub.lag_hinge_stiffness": 50.0, "hub.lag_damper": 5.0, "rotor.blade_count": 4}
+CASE = {"device.friction_capacity": 2.0, "device.support_stiffness": 2.75e5, "device.support_damping": 20.0,
+        "hub.lag_hinge_stiffness": 50.0, "hub.lag_damper": 5.0, "rotor.blade_count": 4,
+        # 0.25 ms: the 4/rev load (131 Hz) at 1 ms (omega h = 0.82) moves the N/rev loads by 12%.
+        "solver.step": 2.5e-4}
 
 
 def start_values(model: Model, mode: str, harmonic: int, amplitude: float, extra: dict) -> dict:
@@ -184,7 +190,7 @@ def main(argv=None) -> int:
     parser.add_argument("--output-dir", type=Path, default=ROOT / "results")
     parser.add_argument("--stop-time", type=float, default=1.0, help="s per mode")
     parser.add_argument("--settle", type=float, default=0.5, help="s before the fit window")
-    parser.add_argument("--step", type=float, default=1e-3, help="communication step, s")
+    parser.add_argument("--step", type=float, default=2.5e-4, help="communication step, s (= solver.step)")
     parser.add_argument("--harmonic", type=int, default=4, help="N of the N/rev load")
     parser.add_argument("--amplitude", type=float, default=2000.0, help="aero.hh_amplitude, N/m at the tip")
     parser.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
