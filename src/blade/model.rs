@@ -305,6 +305,9 @@ pub struct StepReport {
     pub tangent_refreshes: usize,
     /// Refits of the device's force model (a contact event moved it within a substep).
     pub device_refits: usize,
+    /// Substeps kept at the motion of the last converged fit because a refit's Newton failed
+    /// (the blade felt the fitted device force there, off by the refit's mismatch).
+    pub device_fallbacks: usize,
 }
 
 /// The state the iteration matrix was built from.
@@ -1554,6 +1557,11 @@ pub struct BladeModel {
     /// grid; the device's state lives in `state.device`.
     device: Option<(Device, f64)>,
     device_refits: usize,
+    /// Substeps kept at the last converged motion because a refit's Newton failed.
+    device_fallbacks: usize,
+    /// Whether a refit's Newton failure may keep the substep (only once the substep has been
+    /// halved as far as allowed).
+    device_fallback: bool,
     /// The device's internal steps, when logging is on ([`BladeModel::log_device_steps`]).
     device_log: Option<Vec<DeviceStep>>,
 }
@@ -1666,6 +1674,8 @@ impl BladeModel {
             halvings: 0,
             device: None,
             device_refits: 0,
+            device_fallbacks: 0,
+            device_fallback: false,
             device_log: None,
         })
     }
@@ -1863,8 +1873,22 @@ impl BladeModel {
         let (_, f) = self.device_response(t1, start, guess)?;
         let (_, fw) = self.device_response(t1, start, (guess.0 + dw, guess.1))?;
         let (_, fv) = self.device_response(t1, start, (guess.0, guess.1 + dv))?;
-        let kw = (fw - f) / dw;
-        let cw = (fv - f) / dv;
+        let mut kw = (fw - f) / dw;
+        let mut cw = (fv - f) / dv;
+        // A contact event that happens on one side of the guess and not on the other makes a
+        // one-sided difference the jump over dw, not a slope: Newton would diverge on it. When
+        // the other side's difference disagrees, the smaller slope is the contact state's.
+        let smaller = |a: f64, b: f64| if a.abs() <= b.abs() { a } else { b };
+        let (_, fw_back) = self.device_response(t1, start, (guess.0 - dw, guess.1))?;
+        let kw_back = (f - fw_back) / dw;
+        if (kw - kw_back).abs() > 0.5 * kw.abs().max(kw_back.abs()) {
+            kw = smaller(kw, kw_back);
+        }
+        let (_, fv_back) = self.device_response(t1, start, (guess.0, guess.1 - dv))?;
+        let cw_back = (f - fv_back) / dv;
+        if (cw - cw_back).abs() > 0.5 * cw.abs().max(cw_back.abs()) {
+            cw = smaller(cw, cw_back);
+        }
         Ok([f - kw * guess.0 - cw * guess.1, kw, cw])
     }
 
@@ -2069,6 +2093,7 @@ impl BladeModel {
         let start_refreshes = self.refreshes;
         let start_halvings = self.halvings;
         let start_refits = self.device_refits;
+        let start_fallbacks = self.device_fallbacks;
         let breakpoint = self.schedule_breakpoint();
         for i in 0..n_sub {
             let t1 = if i + 1 == n_sub {
@@ -2087,6 +2112,7 @@ impl BladeModel {
         report.tangent_refreshes = self.refreshes - start_refreshes;
         report.halvings = self.halvings - start_halvings;
         report.device_refits = self.device_refits - start_refits;
+        report.device_fallbacks = self.device_fallbacks - start_fallbacks;
         Ok(report)
     }
 
@@ -2288,6 +2314,16 @@ impl BladeModel {
                 let k2 = self.advance(t1, 0.5 * dt, t_start, depth + 1, left_limit)?;
                 Ok(k1 + k2)
             }
+            Err(BladeError::NewtonFailure { .. })
+                if self.structure.device.is_some() && !self.device_fallback =>
+            {
+                // Halved as far as allowed: let the device's refits keep the substep at the last
+                // converged fit instead of failing it (see `settle_device`).
+                self.device_fallback = true;
+                let r = self.substep(t1, dt, t_start, left_limit);
+                self.device_fallback = false;
+                r
+            }
             Err(e) => Err(e),
         }
     }
@@ -2456,6 +2492,8 @@ impl BladeModel {
     ) -> Result<usize, BladeError> {
         let mut iterations = 0;
         let mut refits = 0;
+        let mut fallback: Option<(Vec<f64>, Vec<f64>, Vec<f64>)> = None;
+        let mut last: Option<DeviceState> = None;
         let st = &self.structure;
         let tol_moment = 0.1
             * self.config.solver.newton_tolerance
@@ -2464,15 +2502,31 @@ impl BladeModel {
             * STANDARD_GRAVITY
             * st.length;
         loop {
+            // A refit's Newton failed: back to the motion the last fit converged to, whose exact
+            // device step is `last`, and keep the step there (the blade felt the fitted force
+            // for this one substep, off by the last mismatch).
+            let restored = match fallback.take() {
+                Some((q, qd, qdd)) => {
+                    self.work.q = q;
+                    self.work.qd = qd;
+                    self.work.qdd = qdd;
+                    true
+                }
+                None => false,
+            };
             let (w, w_dot, jet) = self
                 .structure
                 .horn_motion(drive.controls, &self.work.q, &self.work.qd)
                 .expect("the device");
-            let (after, force) = self.device_response(t1, start, (w, w_dot))?;
             let [f0, kw, cw] = drive.device_force;
+            let (after, force) = match (restored, last) {
+                (true, Some(after)) => (after, f0 + kw * w + cw * w_dot),
+                _ => self.device_response(t1, start, (w, w_dot))?,
+            };
+            last = Some(after);
             let arm = jet.gradient.iter().fold(0.0f64, |a, g| a.max(g.abs()));
             let mismatch = (force - (f0 + kw * w + cw * w_dot)).abs() * arm;
-            if mismatch <= tol_moment || refits == MAX_DEVICE_REFITS {
+            if mismatch <= tol_moment || refits == MAX_DEVICE_REFITS || restored {
                 if let Some(log) = self.device_log.as_mut() {
                     log.push(DeviceStep {
                         t0: self.state.time,
@@ -2490,6 +2544,7 @@ impl BladeModel {
             }
             refits += 1;
             self.device_refits += 1;
+            let converged = drive.device_force;
             drive.device_force = self.device_fit(t1, start, (w, w_dot))?;
             if self.device_matrix_stale(drive, dt) {
                 let anchor = TangentAnchor {
@@ -2503,7 +2558,20 @@ impl BladeModel {
                 self.state.anchor = Some(anchor);
                 self.state.newton_eta = 1.0;
             }
-            iterations += self.newton(drive, hh, dt, t1)?;
+            let saved = (
+                self.work.q.clone(),
+                self.work.qd.clone(),
+                self.work.qdd.clone(),
+            );
+            match self.newton(drive, hh, dt, t1) {
+                Ok(k) => iterations += k,
+                Err(BladeError::NewtonFailure { .. }) if self.device_fallback => {
+                    self.device_fallbacks += 1;
+                    drive.device_force = converged;
+                    fallback = Some(saved);
+                }
+                Err(e) => return Err(e),
+            }
         }
     }
 

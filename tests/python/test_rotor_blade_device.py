@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 from fmpy.fmi1 import FMICallException
 
-from conftest import FMI2_ERROR
+from conftest import FMI2_ERROR, ROOT
 from test_rotor_blade_fmpy import (  # noqa: F401 (fixtures)
     _refusal,
     constant_speed,
@@ -127,3 +127,22 @@ def test_a_bad_device_parameter_is_refused_with_its_name(rotor_model, rotor):
         refused = e
     _refusal(s, "device.support_stiffness", refused, -1.0)
     assert math.isfinite(rotor_model.start("device.support_stiffness"))
+
+
+def test_a_chattering_switched_device_does_not_fail_the_step(rotor_fmu):
+    """examples/device_hover.py's switched case on a 1e5 N/m support with a 10 N friction capacity at 1 ms
+    steps, whose contact events fall inside most steps: the device's force fit straddled an event in one of its
+    one-sided differences and Newton diverged on that jump, so at 0.81 s fmi2DoStep returned fmi2Discard even
+    with the step halved five times. It now runs to 1 s with finite outputs and the contact slipping."""
+    import sys
+
+    sys.path.insert(0, str(ROOT / "examples"))
+    import device_hover
+
+    model = device_hover.Model(rotor_fmu)
+    extra = {"device.support_stiffness": 1e5, "device.friction_capacity": 10.0, "solver.step": 1e-3}
+    values = device_hover.start_values(model, "switched", 4, 2000.0, extra)
+    s = device_hover.simulate(rotor_fmu, model, values, 1.0, 1e-3)
+    assert all(np.all(np.isfinite(v)) for v in s.values())
+    assert s["time"][-1] == pytest.approx(1.0)
+    assert s["device.friction_dissipated_energy"][-1] > 0.0, "the contact should slip and dissipate"
