@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RotorBlade" guid="{79bf9a1e-8128-7a1f-9ddd-714014e8993c}" description="Rotating elastic helicopter blade: nonlinear flap-lag-torsion-extension (Hodges-Dowell), finite elements, generalized-alpha" generationTool="RotorBlade fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RotorBlade" guid="{6ad20e14-7c4c-fdd6-9f0e-5819110f4648}" description="Rotating elastic helicopter blade: nonlinear flap-lag-torsion-extension (Hodges-Dowell), finite elements, generalized-alpha" generationTool="RotorBlade fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RotorBlade" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -208,7 +208,7 @@
     <ScalarVariable name="hub.pitch_link_offset" valueReference="23" description="L: distance of the pitch bearing and pitch horn outboard of the lag hinge (articulated hub)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="1.1" start="0.03"/>
     </ScalarVariable>
-    <ScalarVariable name="hub.pitch_horn_length" valueReference="24" description="d: pitch horn toward the leading edge at the pitch bearing; the rigid pitch link at its tip holds the root pitch (articulated hub; 0: no link, the root pitch is the controls')" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="hub.pitch_horn_length" valueReference="24" description="d: pitch horn toward the leading edge at the pitch bearing; the rigid pitch link, or the device (device.pitch_link), at its tip holds the root pitch (articulated hub; 0: no link, the root pitch is the controls')" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="1.1" start="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="hub.flap_hinge_stiffness" valueReference="25" description="Spring about the flap hinge (articulated hub; 0: none)" causality="parameter" variability="fixed" initial="exact">

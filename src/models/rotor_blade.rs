@@ -1,6 +1,7 @@
-//! RotorBlade.fmu: the rotating elastic hingeless blade of [`crate::blade`] (MODEL.md
-//! sections 2, 3, 6, 7), with the seed's start-up or an input rotor speed, and external tip and
-//! distributed loads as inputs.
+//! RotorBlade.fmu: the rotating elastic blade of [`crate::blade`] (MODEL.md sections 2, 3, 5,
+//! 6, 7), hingeless or articulated with a rigid pitch link or the impedance control device,
+//! with the seed's start-up or an input rotor speed, and external tip and distributed loads as
+//! inputs.
 //!
 //! Glue only: the variable table (FMU.md names) and the mapping of values to the physics.
 
@@ -397,7 +398,7 @@ pub fn table() -> (Vec<Variable>, Refs) {
     r.pitch_horn_length = b.add(hub_len(
         "hub.pitch_horn_length",
         DEFAULT_PITCH_HORN_LENGTH,
-        "d: pitch horn toward the leading edge at the pitch bearing; the rigid pitch link at its tip holds the root pitch (articulated hub; 0: no link, the root pitch is the controls')",
+        "d: pitch horn toward the leading edge at the pitch bearing; the rigid pitch link, or the device (device.pitch_link), at its tip holds the root pitch (articulated hub; 0: no link, the root pitch is the controls')",
     ));
     let hinge_param = |name: &str, unit: &'static str, desc: &str| {
         real_param(name, unit, 0.0, pos, desc).range(pos, Some(1e9))
@@ -1058,7 +1059,7 @@ pub fn table() -> (Vec<Variable>, Refs) {
 }
 
 const DOCUMENTATION: &str = r#"
-<p>A rotating, uniform, hingeless helicopter blade with elastic flap <i>w</i>, lag <i>v</i>,
+<p>A rotating, uniform helicopter blade, hingeless or on a fully articulated hub, with elastic flap <i>w</i>, lag <i>v</i>,
 twist <i>&phi;</i> and extension <i>u</i>, after the moderate-deflection theory of Hodges and
 Dowell (NASA TN D-7818) that the seed paper follows. The inertial loads come from the exact
 kinematics of the rotating hub frame (centrifugal, Coriolis and angular-acceleration terms); the
@@ -1067,6 +1068,11 @@ every field) and integrated by the implicit generalized-alpha method (Chung and 
 with Newton iterations on a banded solver. Spanwise moments and shears are recovered from the
 equilibrium of everything outboard of each station (seed Eqs. 4-6), which reads the root
 boundary layer right on a coarse mesh.</p>
+<p>With <code>hub.type = articulated</code> the blade hangs on flap and lag hinges with offsets
+(seed Table 1); its root pitch is held by a rigid pitch link at the tip of the pitch horn (with
+the pitch-flap and pitch-lag couplings of its geometry) or, with <code>device.pitch_link =
+device</code>, by the semi-active impedance control device (seed Eqs. 14-15) whose swashplate
+rests on the support spring <code>device.support_stiffness</code>.</p>
 <p>Defaults: the seed's blade (Appendix C, NACA 0012 aluminium shell, 1.1 m) and manoeuvre
 (20.6 rad/s<sup>2</sup> for 10 s, then 206 rad/s). Sources of truth: MODEL.md sections 2, 3, 6
 and the checks of section 8 (rotating cantilever frequencies of Wright et al. 1982 within 0.3%,
