@@ -2414,15 +2414,7 @@ impl BladeModel {
             // iteration matrix's pitch row wrong by the ratio, which diverges beyond two.
             let stale = device_start.is_some() && self.device_matrix_stale(&drive, dt);
             if ((needs_refresh || stale) && attempt == 0) || attempt == 1 {
-                let anchor = TangentAnchor {
-                    q: self.work.q.clone(),
-                    qd: self.work.qd.clone(),
-                    qdd: self.work.qdd.clone(),
-                    drive,
-                    dt,
-                };
-                self.build_iteration(&anchor)?;
-                self.state.anchor = Some(anchor);
+                self.rebuild_at_work(&drive, dt)?;
                 refreshed_here = true;
                 self.state.newton_eta = 1.0;
             } else if self.iteration_anchor != self.state.anchor {
@@ -2475,6 +2467,21 @@ impl BladeModel {
             stiffness(drive.device_force),
         );
         (new - old).abs() > 0.25 * old.abs().max(new.abs())
+    }
+
+    /// Builds the iteration matrix at the work iterate with `drive` and step `dt`, and makes it
+    /// the state's anchor (so that a restored state rebuilds the same matrix).
+    fn rebuild_at_work(&mut self, drive: &Drive, dt: f64) -> Result<(), BladeError> {
+        let anchor = TangentAnchor {
+            q: self.work.q.clone(),
+            qd: self.work.qd.clone(),
+            qdd: self.work.qdd.clone(),
+            drive: *drive,
+            dt,
+        };
+        self.build_iteration(&anchor)?;
+        self.state.anchor = Some(anchor);
+        Ok(())
     }
 
     /// After Newton converged with the device's fitted force: steps the device exactly with the
@@ -2547,15 +2554,7 @@ impl BladeModel {
             let converged = drive.device_force;
             drive.device_force = self.device_fit(t1, start, (w, w_dot))?;
             if self.device_matrix_stale(drive, dt) {
-                let anchor = TangentAnchor {
-                    q: self.work.q.clone(),
-                    qd: self.work.qd.clone(),
-                    qdd: self.work.qdd.clone(),
-                    drive: *drive,
-                    dt,
-                };
-                self.build_iteration(&anchor)?;
-                self.state.anchor = Some(anchor);
+                self.rebuild_at_work(drive, dt)?;
                 self.state.newton_eta = 1.0;
             }
             let saved = (
@@ -2688,15 +2687,7 @@ impl BladeModel {
                     // Converging slowly: rebuild the matrix at the current iterate (full
                     // Newton step from here on), deterministic in the state.
                     rebuilds_left -= 1;
-                    let anchor = TangentAnchor {
-                        q: self.work.q.clone(),
-                        qd: self.work.qd.clone(),
-                        qdd: self.work.qdd.clone(),
-                        drive: *drive,
-                        dt,
-                    };
-                    self.build_iteration(&anchor)?;
-                    self.state.anchor = Some(anchor);
+                    self.rebuild_at_work(drive, dt)?;
                     // The next correction (the first with the new matrix) must still be
                     // smaller than this one, or the iteration is diverging.
                     prev = Some(err);
