@@ -437,13 +437,14 @@ impl BladeModel {
         out
     }
 
-    /// The device's outputs at the state (zero without the device).
-    pub fn device_outputs(&self) -> DeviceOutputs {
+    /// The device's outputs at the state (zero without the device), with the swashplate's rest
+    /// of `drive`'s control pitch.
+    pub fn device_outputs(&self, drive: &Drive) -> DeviceOutputs {
         let (Some((_, p)), Some(record)) = (&self.structure.device, &self.state.device) else {
             return DeviceOutputs::default();
         };
         let s = &record.state;
-        let controls = self.drive_now(&self.inputs).controls;
+        let controls = drive.controls;
         let (w, _, _) = self
             .structure
             .horn_motion(controls, &self.state.q, &self.state.qd)
@@ -544,7 +545,7 @@ impl BladeModel {
             energy: self.energies(),
             hinge: self.hinge_outputs(),
             pitch_link,
-            device: self.device_outputs(),
+            device: self.device_outputs(&drive),
             aero: self.aero_outputs(),
         }
     }

@@ -58,7 +58,7 @@ use super::hermite::Element;
 use super::hub::{ArticulatedHub, HingeAxis, HubGeometry, blade_frame};
 use super::kinematics::{FrameMotion, RigidMotion, RotorSpeed};
 use super::loads::STATION_COUNT;
-use super::pitch_link::{Coordinate, HornHeightJet, PitchLinkGeometry};
+use super::pitch_link::{HornHeightJet, PitchLinkGeometry};
 use super::scalar::{Dual, Over, Real};
 use super::section::SectionProperties;
 use crate::device::{BaseMotion, Device, DeviceParameters, DeviceState};
@@ -915,9 +915,8 @@ impl Structure {
         let Some((g, _)) = self.device.as_ref() else {
             return (0.0, 0.0);
         };
-        let sd = g.horn_length * g.horn_side.sign();
-        let (s, c) = controls[0].sin_cos();
-        (sd * s, sd * c * controls[1])
+        let rest = g.swashplate_motion(controls);
+        (rest.value, rest.rate)
     }
 
     /// The root pitch (angle, rate, acceleration) the rigid pitch link holds at the hinge
@@ -935,14 +934,7 @@ impl Structure {
         zeta: [F; 3],
     ) -> ([F; 3], LinkSlopes) {
         let link = self.link.as_ref().expect("a pitch link");
-        let sd = link.horn_length * link.horn_side.sign();
-        let [tc, tcd, tcdd] = controls;
-        let (s, c) = tc.sin_cos();
-        let swash = Coordinate::new(
-            link.swashplate_height(tc),
-            sd * c * tcd,
-            sd * (c * tcdd - s * tcd * tcd),
-        );
+        let swash = link.swashplate_motion(controls);
         let v = |a: [F; 3]| [a[0].value(), a[1].value(), a[2].value()];
         let (b, z) = (v(beta), v(zeta));
         let Ok(sol) = link.solve_pitch(b[0], z[0], swash.value) else {
@@ -1843,19 +1835,37 @@ impl BladeModel {
         start: (f64, f64),
         end: (f64, f64),
     ) -> Result<(DeviceState, f64), BladeError> {
+        self.device_response_with_history(t1, start, end)
+            .map(|(after, force, _)| (after, force))
+    }
+
+    /// [`device_response`](Self::device_response) with the step's contact history: its event
+    /// counts (engagements, releases, sticks, slips).
+    fn device_response_with_history(
+        &mut self,
+        t1: f64,
+        start: (f64, f64),
+        end: (f64, f64),
+    ) -> Result<(DeviceState, f64, [usize; 4]), BladeError> {
         let t0 = self.state.time;
         let record = self.state.device.expect("the device's state");
         let (engine, _) = self.device.as_mut().expect("the device");
         engine.set_state(record.state);
         let base = HornBase { t0, t1, start, end };
-        engine
+        let report = engine
             .step(t0, t1 - t0, self.config.solver.step, &base)
             .map_err(|e| BladeError::Device {
                 time: t0,
                 message: e.to_string(),
             })?;
         let after = *engine.state();
-        Ok((after, engine.force_on_blade(end.0, end.1)))
+        let history = [
+            report.engagements,
+            report.disengagements,
+            report.sticks,
+            report.slips,
+        ];
+        Ok((after, engine.force_on_blade(end.0, end.1), history))
     }
 
     /// The device's end-of-substep force as an affine function of the horn tip's end motion,
@@ -1870,25 +1880,36 @@ impl BladeModel {
         let (g, _) = self.structure.device.expect("the device");
         let dw = 1e-6 * g.horn_length;
         let dv = dw / (t1 - self.state.time);
-        let (_, f) = self.device_response(t1, start, guess)?;
-        let (_, fw) = self.device_response(t1, start, (guess.0 + dw, guess.1))?;
-        let (_, fv) = self.device_response(t1, start, (guess.0, guess.1 + dv))?;
-        let mut kw = (fw - f) / dw;
-        let mut cw = (fv - f) / dv;
+        let (_, f, history) = self.device_response_with_history(t1, start, guess)?;
         // A contact event that happens on one side of the guess and not on the other makes a
-        // one-sided difference the jump over dw, not a slope: Newton would diverge on it. When
-        // the other side's difference disagrees, the smaller slope is the contact state's.
-        let smaller = |a: f64, b: f64| if a.abs() <= b.abs() { a } else { b };
-        let (_, fw_back) = self.device_response(t1, start, (guess.0 - dw, guess.1))?;
-        let kw_back = (f - fw_back) / dw;
-        if (kw - kw_back).abs() > 0.5 * kw.abs().max(kw_back.abs()) {
-            kw = smaller(kw, kw_back);
-        }
-        let (_, fv_back) = self.device_response(t1, start, (guess.0, guess.1 - dv))?;
-        let cw_back = (f - fv_back) / dv;
-        if (cw - cw_back).abs() > 0.5 * cw.abs().max(cw_back.abs()) {
-            cw = smaller(cw, cw_back);
-        }
+        // one-sided difference the jump over the increment, not a slope: Newton would diverge on
+        // it. When the forward step's contact history differs from the guess's, the backward
+        // difference is taken too and, where the two disagree, the smaller slope is the contact
+        // state's.
+        let slope = |me: &mut Self, step: (f64, f64), size: f64| {
+            let ahead = (guess.0 + step.0, guess.1 + step.1);
+            let (_, forward, seen) = me.device_response_with_history(t1, start, ahead)?;
+            let slope = (forward - f) / size;
+            if seen == history {
+                return Ok::<f64, BladeError>(slope);
+            }
+            let behind = (guess.0 - step.0, guess.1 - step.1);
+            let (_, backward) = me.device_response(t1, start, behind)?;
+            let back = (f - backward) / size;
+            Ok(
+                if (slope - back).abs() > 0.5 * slope.abs().max(back.abs()) {
+                    if slope.abs() <= back.abs() {
+                        slope
+                    } else {
+                        back
+                    }
+                } else {
+                    slope
+                },
+            )
+        };
+        let kw = slope(self, (dw, 0.0), dw)?;
+        let cw = slope(self, (0.0, dv), dv)?;
         Ok([f - kw * guess.0 - cw * guess.1, kw, cw])
     }
 

@@ -293,6 +293,21 @@ impl PitchLinkGeometry {
         self.horn_point(0.0, 0.0, control_pitch).z
     }
 
+    /// The swashplate height of [`swashplate_height`](Self::swashplate_height) and its rate and
+    /// acceleration for the control pitch `[theta_c, theta_c', theta_c'']`: `z_s = s d sin
+    /// theta_c`, `z_s' = s d cos theta_c theta_c'`, `z_s'' = s d (cos theta_c theta_c'' - sin
+    /// theta_c theta_c'^2)`.
+    pub fn swashplate_motion(&self, controls: [f64; 3]) -> Coordinate {
+        let sd = self.horn_length * self.horn_side.sign();
+        let [t, td, tdd] = controls;
+        let (s, c) = t.sin_cos();
+        Coordinate::new(
+            self.swashplate_height(t),
+            sd * c * td,
+            sd * (c * tdd - s * td * td),
+        )
+    }
+
     /// The pitch the link holds at flap `beta`, lag `zeta` (rad) and swashplate height `z_s` (m),
     /// with its first and second partial derivatives.
     ///
