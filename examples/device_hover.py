@@ -111,7 +111,18 @@ def harmonic_amplitude(t: np.ndarray, y: np.ndarray, omega: float) -> float:
     return float(math.hypot(a, b))
 
 
-def metrics(s: dict, values: dict, model: Model, mode: str, settle: float, harmonic: int) -> dict:
+def servo_load(s: dict, values: dict, model: Model, mode: str) -> np.ndarray:
+    """The load the servos carry: the rigid link's force, or the device's support spring and damper,
+    k_s (x_c - x_rest) + c_s x_c' with x_rest = d sin(collective) the swashplate's rest height."""
+    if mode == "rigid":
+        return s["pitch_link.force"]
+    value = lambda name: values.get(name, model.start(name))  # noqa: E731
+    rest = value("hub.pitch_horn_length") * math.sin(COLLECTIVE)
+    return (value("device.support_stiffness") * (s["swashplate.position"] - rest)
+            + value("device.support_damping") * s["swashplate.velocity"])
+
+
+def metrics(s: dict, servo: np.ndarray, mode: str, settle: float, harmonic: int) -> dict:
     """The N/rev amplitudes over the whole revolutions after `settle`, and the friction energy per revolution."""
     period = 2.0 * math.pi / OMEGA
     t_end = s["time"][-1]
@@ -119,20 +130,13 @@ def metrics(s: dict, values: dict, model: Model, mode: str, settle: float, harmo
     window = s["time"] > t_end - revolutions * period + 1e-9
     t = s["time"][window]
     omega = harmonic * OMEGA
-    value = lambda name: values.get(name, model.start(name))  # noqa: E731
-    if mode == "rigid":
-        servo = s["pitch_link.force"][window]
-    else:
-        rest = value("hub.pitch_horn_length") * math.sin(COLLECTIVE)
-        servo = (value("device.support_stiffness") * (s["swashplate.position"][window] - rest)
-                 + value("device.support_damping") * s["swashplate.velocity"][window])
     friction = s["device.friction_dissipated_energy"][window]
     return {
         "mode": mode,
         "harmonic": harmonic,
         "excitation_hz": omega / (2.0 * math.pi),
         "revolutions": revolutions,
-        "servo_load_n": harmonic_amplitude(t, servo, omega),
+        "servo_load_n": harmonic_amplitude(t, servo[window], omega),
         "root_pitch_rad": harmonic_amplitude(t, s["root.pitch"][window], omega),
         "flap_rad": harmonic_amplitude(t, s["hinge.flap"][window], omega),
         "horn_m": harmonic_amplitude(t, s["pitch_horn.displacement"][window], omega),
@@ -207,14 +211,9 @@ def main(argv=None) -> int:
         wall = time.perf_counter()
         s = simulate(args.fmu, model, values, args.stop_time, args.step)
         wall = time.perf_counter() - wall
-        row = metrics(s, values, model, mode, args.settle, args.harmonic)
+        servo = servo_load(s, values, model, mode)
+        row = metrics(s, servo, mode, args.settle, args.harmonic)
         rows.append(row)
-        if mode == "rigid":
-            servo = s["pitch_link.force"]
-        else:
-            rest = values.get("hub.pitch_horn_length", model.start("hub.pitch_horn_length")) * math.sin(COLLECTIVE)
-            servo = (values["device.support_stiffness"] * (s["swashplate.position"] - rest)
-                     + values["device.support_damping"] * s["swashplate.velocity"])
         runs[mode] = (s, servo)
         print(f"{mode:9s} N/rev servo load {row['servo_load_n']:8.4f} N, root pitch {row['root_pitch_rad']:.3e} rad, "
               f"flap {row['flap_rad']:.3e} rad, horn {row['horn_m']:.3e} m, mean pitch "
