@@ -12,6 +12,11 @@
 //! The controlled mass is the swashplate; its optional support spring and damper `k_s`, `c_s` to
 //! the frame (the servo's stiffness; zero in the seed's Eq. 14, where it floats) hold its rest
 //! position `x_c = 0`, so that a blade on the device keeps its collective pitch.
+//! With an external swashplate ([`Swashplate::External`]) the controlled mass, its support and
+//! its dynamics belong to another model: its motion is imposed, moving at constant velocity
+//! between [`Device::set_swashplate`] updates (the held inputs of a co-simulation step), and the
+//! device's force on it, `-k1 (x_c - w) - c1 (x_c' - w') + F_f`, is what goes out. Everything
+//! below holds with `m_c -> infinity` (stuck, the pair moves at `x_c'`; the stick force is `-P_a`).
 //! `F_f` is the friction force the actuating mass puts on the controlled mass (and `-F_f` the reaction).
 //! Friction opposes relative motion: while slipping `F_f = F_max sign(x_a' - x_c')`, so the friction power
 //! `-F_f (x_a' - x_c') = -F_max |x_a' - x_c'|` is never positive.
@@ -153,6 +158,18 @@ pub enum DeviceMode {
     Switched,
 }
 
+/// Where the controlled mass (the swashplate) is integrated.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Swashplate {
+    /// Here: the controlled mass on `k1`, `c1` and its support spring and damper.
+    #[default]
+    Internal,
+    /// In another model: its position and velocity are imposed ([`Device::set_swashplate`]),
+    /// `device.controlled_mass` and the support are not used, and the device's force on it
+    /// ([`DeviceState::force_on_swashplate`]) is what that model receives.
+    External,
+}
+
 /// Parameters of the device (FMU names `device.*`). SI units.
 ///
 /// The defaults are scaled to the seed rotor (206 rad/s, 1/rev = 32.8 Hz; the 2-6/rev band is
@@ -191,6 +208,9 @@ pub struct DeviceParameters {
     pub support_stiffness: f64,
     /// Viscous damper `c_s` beside the support spring (N s/m), >= 0.
     pub support_damping: f64,
+    /// Where the swashplate is integrated (`device.swashplate`).
+    #[serde(default)]
+    pub swashplate: Swashplate,
 }
 
 impl Default for DeviceParameters {
@@ -215,6 +235,7 @@ impl Default for DeviceParameters {
             // The seed's device: the swashplate floats on k1.
             support_stiffness: 0.0,
             support_damping: 0.0,
+            swashplate: Swashplate::Internal,
         }
     }
 }
@@ -287,6 +308,26 @@ impl DeviceParameters {
         self.actuating_mass + self.controlled_mass
     }
 
+    fn external(&self) -> bool {
+        self.swashplate == Swashplate::External
+    }
+
+    /// Each mass's share of the pair's momentum, `(m_a, m_c) / (m_a + m_c)`: the common velocity
+    /// of a stuck pair is `s_a x_a' + s_c x_c'`. An external swashplate's motion is imposed: `(0, 1)`.
+    fn stick_shares(&self) -> (f64, f64) {
+        if self.external() {
+            (0.0, 1.0)
+        } else {
+            let m = self.actuating_mass + self.controlled_mass;
+            (self.actuating_mass / m, self.controlled_mass / m)
+        }
+    }
+
+    /// The pair's reduced mass `m_a m_c / (m_a + m_c)` (`m_a` against an external swashplate).
+    fn pair_mass(&self) -> f64 {
+        self.actuating_mass * self.stick_shares().1
+    }
+
     /// Everything that holds the controlled mass to the pitch horn and the frame: `k1 + k_s`,
     /// `c1 + c_s`.
     fn controlled_stiffness(&self) -> (f64, f64) {
@@ -329,20 +370,47 @@ pub struct DeviceState {
     pub viscous_dissipation: f64,
     /// Work done on the device by the pitch horn since the start (J).
     pub base_work: f64,
+    /// Work done on the device by an external swashplate since the start (J; 0 with the
+    /// internal one).
+    #[serde(default)]
+    pub swashplate_work: f64,
+    /// An external swashplate's acceleration, as its model reports or its importer estimates
+    /// it (m/s^2; [`Device::set_swashplate`]): its imposed motion between updates has this
+    /// constant acceleration, so a stuck pair's friction carries the actuating mass's inertia
+    /// (`-m_a a_c`) into the stick limit and the force on the swashplate; the jumps at the
+    /// updates are only what the extrapolation missed.
+    #[serde(default)]
+    pub swashplate_acceleration: f64,
 }
 
 impl DeviceState {
-    /// Kinetic energy of the two masses (J).
+    /// Kinetic energy of the two masses (J; the actuating mass's alone with an external
+    /// swashplate).
     pub fn kinetic_energy(&self, p: &DeviceParameters) -> f64 {
-        0.5 * (p.actuating_mass * self.v_a * self.v_a + p.controlled_mass * self.v_c * self.v_c)
+        let controlled = if p.external() {
+            0.0
+        } else {
+            p.controlled_mass * self.v_c * self.v_c
+        };
+        0.5 * (p.actuating_mass * self.v_a * self.v_a + controlled)
     }
 
     /// Energy stored in the springs for base displacement `w` (m), in J (the support spring's
-    /// included).
+    /// included, unless the swashplate is external).
     pub fn potential_energy(&self, p: &DeviceParameters, w: f64) -> f64 {
-        0.5 * (p.k1 * (self.x_c - w).powi(2)
-            + p.k2 * (self.x_a - w).powi(2)
-            + p.support_stiffness * self.x_c * self.x_c)
+        let support = if p.external() {
+            0.0
+        } else {
+            p.support_stiffness * self.x_c * self.x_c
+        };
+        0.5 * (p.k1 * (self.x_c - w).powi(2) + p.k2 * (self.x_a - w).powi(2) + support)
+    }
+
+    /// Force of the device on the swashplate (N, positive along `w`) for the base displacement
+    /// `w` (m) and velocity `w_dot` (m/s): `-k1 (x_c - w) - c1 (x_c' - w') + F_f`, the link
+    /// `k1`, `c1` and the friction of the actuating mass (with the last step's `F_f`).
+    pub fn force_on_swashplate(&self, p: &DeviceParameters, w: f64, w_dot: f64) -> f64 {
+        -p.k1 * (self.x_c - w) - p.c1 * (self.v_c - w_dot) + self.friction_force
     }
 
     /// Relative velocity `v_a - v_c` (m/s).
@@ -471,8 +539,9 @@ impl std::error::Error for DeviceError {}
 // Augmented linear system
 // ---------------------------------------------------------------------------------------------------
 
-/// Augmented state: `[x_a, v_a, x_c, v_c, w, w', w'', w''', F_f]`.
-const DIM: usize = 9;
+/// Augmented state: `[x_a, v_a, x_c, v_c, w, w', w'', w''', F_f, a_c]`, `a_c` an external
+/// swashplate's (constant) acceleration.
+const DIM: usize = 10;
 type Augmented = SVector<f64, DIM>;
 type SystemMatrix = SMatrix<f64, DIM, DIM>;
 const XA: usize = 0;
@@ -484,6 +553,7 @@ const WD: usize = 5;
 const WDD: usize = 6;
 const WDDD: usize = 7;
 const FF: usize = 8;
+const AC: usize = 9;
 
 /// Open and slipping share the free dynamics (friction enters as the constant state `F_f`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -510,7 +580,8 @@ struct LinearSystem {
     stuck: SystemMatrix,
     /// Bound on the spectral radius of both matrices (1/s).
     rate_bound: f64,
-    energy: EnergyRates,
+    free_energy: EnergyRates,
+    stuck_energy: EnergyRates,
 }
 
 /// A product `weight (l . z)(m . z)` of two linear functionals of the augmented state.
@@ -524,12 +595,38 @@ struct EnergyRates {
     viscous: [Product; 3],
     /// Power of the pitch horn into the device, `-F_blade w'` (W).
     base: [Product; 1],
+    /// Power of an external swashplate into the device, minus its force on the swashplate
+    /// times `x_c'` (W); `None` with the internal one. It depends on the dynamics: stuck, the
+    /// actuating mass moves with the swashplate, which holds the whole force on the pitch
+    /// horn and accelerates the actuating mass.
+    swashplate: Option<Product>,
     viscous_form: SystemMatrix,
     base_form: SystemMatrix,
+    swashplate_form: SystemMatrix,
+}
+
+/// Viscous dissipation, the pitch horn's work and an external swashplate's work over a
+/// stretch of time (J).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct Energy {
+    viscous: f64,
+    base: f64,
+    swashplate: f64,
+}
+
+impl std::ops::Add for Energy {
+    type Output = Energy;
+    fn add(self, o: Energy) -> Energy {
+        Energy {
+            viscous: self.viscous + o.viscous,
+            base: self.base + o.base,
+            swashplate: self.swashplate + o.swashplate,
+        }
+    }
 }
 
 impl EnergyRates {
-    fn new(p: &DeviceParameters) -> Self {
+    fn new(p: &DeviceParameters, dynamics: Dynamics) -> Self {
         let functional = |terms: &[(usize, f64)]| {
             let mut c = Augmented::zeros();
             for &(i, value) in terms {
@@ -549,12 +646,28 @@ impl EnergyRates {
         ]);
         let base_velocity = functional(&[(WD, 1.0)]);
         let support_damper = functional(&[(VC, 1.0)]);
+        let support_damping = if p.external() { 0.0 } else { p.support_damping };
         let viscous = [
             (p.c1, controlled_damper, controlled_damper),
             (p.c2, actuator_damper, actuator_damper),
-            (p.support_damping, support_damper, support_damper),
+            (support_damping, support_damper, support_damper),
         ];
         let base = [(-1.0, blade_force, base_velocity)];
+        // The swashplate's force on the device: open or slipping, `k1 (x_c - w) + c1 (x_c' -
+        // w') - F_f`; stuck, the whole force on the horn plus what accelerates the actuating mass.
+        let swashplate = p.external().then(|| {
+            let force = match dynamics {
+                Dynamics::Free => {
+                    functional(&[(XC, p.k1), (W, -p.k1), (VC, p.c1), (WD, -p.c1), (FF, -1.0)])
+                }
+                Dynamics::Stuck => {
+                    let mut force = blade_force;
+                    force[AC] += p.actuating_mass;
+                    force
+                }
+            };
+            (1.0, force, support_damper)
+        });
         let form = |products: &[Product]| {
             products
                 .iter()
@@ -565,8 +678,10 @@ impl EnergyRates {
         Self {
             viscous_form: form(&viscous),
             base_form: form(&base),
+            swashplate_form: form(swashplate.as_slice()),
             viscous,
             base,
+            swashplate,
         }
     }
 }
@@ -586,7 +701,8 @@ fn gramian(a: &SystemMatrix, q: &SystemMatrix, length: f64) -> SystemMatrix {
 
 impl LinearSystem {
     fn new(p: &DeviceParameters) -> Self {
-        let (ma, mc, m) = (p.actuating_mass, p.controlled_mass, p.total_mass());
+        let (ma, mc) = (p.actuating_mass, p.controlled_mass);
+        let m = ma + mc;
         let (kc, cc) = p.controlled_stiffness();
         let mut free = SystemMatrix::zeros();
         free[(XA, VA)] = 1.0;
@@ -596,11 +712,15 @@ impl LinearSystem {
         free[(VA, WD)] = p.c2 / ma;
         free[(VA, FF)] = -1.0 / ma;
         free[(XC, VC)] = 1.0;
-        free[(VC, XC)] = -kc / mc;
-        free[(VC, VC)] = -cc / mc;
-        free[(VC, W)] = p.k1 / mc;
-        free[(VC, WD)] = p.c1 / mc;
-        free[(VC, FF)] = 1.0 / mc;
+        if p.external() {
+            free[(VC, AC)] = 1.0;
+        } else {
+            free[(VC, XC)] = -kc / mc;
+            free[(VC, VC)] = -cc / mc;
+            free[(VC, W)] = p.k1 / mc;
+            free[(VC, WD)] = p.c1 / mc;
+            free[(VC, FF)] = 1.0 / mc;
+        }
         // The base interpolant is a cubic: its Taylor coefficients shift down.
         free[(W, WD)] = 1.0;
         free[(WD, WDD)] = 1.0;
@@ -611,23 +731,32 @@ impl LinearSystem {
             for col in 0..DIM {
                 stuck[(row, col)] = 0.0;
             }
-            stuck[(row, XA)] = -p.k2 / m;
-            stuck[(row, XC)] = -kc / m;
-            stuck[(row, VA)] = -p.c2 / m;
-            stuck[(row, VC)] = -cc / m;
-            stuck[(row, W)] = (p.k1 + p.k2) / m;
-            stuck[(row, WD)] = (p.c1 + p.c2) / m;
+            // The stuck pair moves with an external swashplate.
+            if p.external() {
+                stuck[(row, AC)] = 1.0;
+            } else {
+                stuck[(row, XA)] = -p.k2 / m;
+                stuck[(row, XC)] = -kc / m;
+                stuck[(row, VA)] = -p.c2 / m;
+                stuck[(row, VC)] = -cc / m;
+                stuck[(row, W)] = (p.k1 + p.k2) / m;
+                stuck[(row, WD)] = (p.c1 + p.c2) / m;
+            }
         }
         let rate = |k: f64, c: f64, m: f64| (k / m).sqrt() + c / m;
-        let rate_bound =
+        let rate_bound = if p.external() {
+            rate(p.k2, p.c2, ma)
+        } else {
             rate(p.k2, p.c2, ma)
                 .max(rate(kc, cc, mc))
-                .max(rate(kc + p.k2, cc + p.c2, m));
+                .max(rate(kc + p.k2, cc + p.c2, m))
+        };
         Self {
             free,
             stuck,
             rate_bound,
-            energy: EnergyRates::new(p),
+            free_energy: EnergyRates::new(p, Dynamics::Free),
+            stuck_energy: EnergyRates::new(p, Dynamics::Stuck),
         }
     }
 
@@ -635,6 +764,13 @@ impl LinearSystem {
         match dynamics {
             Dynamics::Free => &self.free,
             Dynamics::Stuck => &self.stuck,
+        }
+    }
+
+    fn energy(&self, dynamics: Dynamics) -> &EnergyRates {
+        match dynamics {
+            Dynamics::Free => &self.free_energy,
+            Dynamics::Stuck => &self.stuck_energy,
         }
     }
 }
@@ -679,9 +815,9 @@ impl Chunk {
         acc + f.d
     }
 
-    /// Viscous dissipation and pitch-horn work over `[0, s]` of the chunk: each rate is a sum of
-    /// products of the polynomials `sum_j (l . y_j) s^j / j!`, integrated term by term.
-    fn energy(&self, rates: &EnergyRates, s: f64) -> (f64, f64) {
+    /// Viscous dissipation, pitch-horn and swashplate work over `[0, s]` of the chunk: each rate
+    /// is a sum of products of the polynomials `sum_j (l . y_j) s^j / j!`, integrated term by term.
+    fn energy(&self, rates: &EnergyRates, s: f64) -> Energy {
         let used = self.used;
         let mut powers = [0.0; 2 * TAYLOR_TERMS];
         let mut power = 1.0;
@@ -711,7 +847,11 @@ impl Chunk {
             }
             total
         };
-        (integral(&rates.viscous), integral(&rates.base))
+        Energy {
+            viscous: integral(&rates.viscous),
+            base: integral(&rates.base),
+            swashplate: integral(rates.swashplate.as_slice()),
+        }
     }
 }
 
@@ -761,16 +901,16 @@ impl Segment {
         chunk.value(f, tau - chunk.start)
     }
 
-    /// Viscous dissipation (J) and work of the pitch horn (J) over `[0, tau]`, integrated exactly.
-    fn energy(&self, rates: &EnergyRates, tau: f64) -> (f64, f64) {
-        let mut total = (0.0, 0.0);
+    /// Viscous dissipation, work of the pitch horn and of an external swashplate (J) over
+    /// `[0, tau]`, integrated exactly.
+    fn energy(&self, rates: &EnergyRates, tau: f64) -> Energy {
+        let mut total = Energy::default();
         for chunk in std::iter::once(&self.first).chain(&self.rest) {
             if chunk.start >= tau && chunk.start > 0.0 {
                 break;
             }
             let end = (chunk.start + self.chunk_length).min(tau);
-            let (viscous, work) = chunk.energy(rates, end - chunk.start);
-            total = (total.0 + viscous, total.1 + work);
+            total = total + chunk.energy(rates, end - chunk.start);
         }
         total
     }
@@ -789,6 +929,8 @@ struct Flow {
     probes: Vec<SystemMatrix>,
     viscous: SystemMatrix,
     base: SystemMatrix,
+    /// With an external swashplate.
+    swashplate: Option<SystemMatrix>,
 }
 
 impl Flow {
@@ -801,6 +943,18 @@ impl Flow {
                 .collect(),
             viscous: gramian(a, &rates.viscous_form, length),
             base: gramian(a, &rates.base_form, length),
+            swashplate: rates
+                .swashplate
+                .map(|_| gramian(a, &rates.swashplate_form, length)),
+        }
+    }
+
+    /// The energy of the flow from `z`.
+    fn energy(&self, z: &Augmented) -> Energy {
+        Energy {
+            viscous: z.dot(&(self.viscous * z)),
+            base: z.dot(&(self.base * z)),
+            swashplate: self.swashplate.map_or(0.0, |q| z.dot(&(q * z))),
         }
     }
 }
@@ -817,8 +971,13 @@ impl CellFlows {
     fn new(linear: &LinearSystem, length: f64) -> Self {
         Self {
             length,
-            free: Flow::new(&linear.free, &linear.energy, length, linear.rate_bound),
-            stuck: Flow::new(&linear.stuck, &linear.energy, length, linear.rate_bound),
+            free: Flow::new(&linear.free, &linear.free_energy, length, linear.rate_bound),
+            stuck: Flow::new(
+                &linear.stuck,
+                &linear.stuck_energy,
+                length,
+                linear.rate_bound,
+            ),
         }
     }
 
@@ -861,17 +1020,23 @@ fn relative_velocity_functional() -> Affine {
 }
 
 /// The stick force `(m_a P_c - m_c P_a) / (m_a + m_c)` as a functional of the augmented state
-/// (`P_c` with the support spring's `k_s x_c + c_s x_c'`).
+/// (`P_c` with the support spring's `k_s x_c + c_s x_c'`); `-P_a` against an external
+/// swashplate, minus what carries the actuating mass along the swashplate's acceleration
+/// (`-P_a - m_a a_c`, [`DeviceState::swashplate_acceleration`]).
 fn stick_force_functional(p: &DeviceParameters) -> Affine {
-    let (ma, mc, m) = (p.actuating_mass, p.controlled_mass, p.total_mass());
+    let (sa, sc) = p.stick_shares();
     let (kc, cc) = p.controlled_stiffness();
     let mut c = Augmented::zeros();
-    c[XC] = ma * kc / m;
-    c[VC] = ma * cc / m;
-    c[XA] = -mc * p.k2 / m;
-    c[VA] = -mc * p.c2 / m;
-    c[W] = (mc * p.k2 - ma * p.k1) / m;
-    c[WD] = (mc * p.c2 - ma * p.c1) / m;
+    c[XC] = sa * kc;
+    c[VC] = sa * cc;
+    c[XA] = -sc * p.k2;
+    c[VA] = -sc * p.c2;
+    c[W] = sc * p.k2 - sa * p.k1;
+    c[WD] = sc * p.c2 - sa * p.c1;
+    // What carries the actuating mass along the external swashplate's acceleration.
+    if p.external() {
+        c[AC] = -p.actuating_mass;
+    }
     Affine { c, d: 0.0 }
 }
 
@@ -1102,6 +1267,8 @@ impl Device {
             friction_dissipation: 0.0,
             viscous_dissipation: 0.0,
             base_work: 0.0,
+            swashplate_work: 0.0,
+            swashplate_acceleration: 0.0,
         };
         Ok(Self {
             linear: LinearSystem::new(&params),
@@ -1206,6 +1373,58 @@ impl Device {
         self.state = s;
     }
 
+    /// Imposes an external swashplate's position `x_c` (m), velocity `v_c` (m/s) and
+    /// acceleration `a_c` (m/s^2; see [`DeviceState::swashplate_acceleration`]), from which it
+    /// then moves at constant acceleration until the next call: the held inputs of a
+    /// co-simulation step.
+    /// The contact law is applied to the jump as at an event at time `t` (s), with the base at
+    /// `base = (w, w')`: a stuck pair stays stuck (a plastic impact carries the actuating mass
+    /// to the new velocity; the swashplate does the impulse's work and the relative kinetic
+    /// energy is booked as friction dissipation; a stick force now beyond the capacity starts
+    /// a slip at the next step's start); a slip whose relative velocity the jump brought to
+    /// zero or past it sticks or slips as at that event; in switched mode the law `C = x_c'
+    /// (x_a' - x_c')` engages or releases if the jump moved it across zero and the dwell is over
+    /// (as at [`EventKind::ControlledVelocityZero`]). Returns the changes of contact state.
+    pub fn set_swashplate(
+        &mut self,
+        t: f64,
+        [x_c, v_c, a_c]: [f64; 3],
+        base: (f64, f64),
+    ) -> Result<StepReport, DeviceError> {
+        if !(x_c.is_finite() && v_c.is_finite() && a_c.is_finite()) {
+            return Err(DeviceError::NonFiniteBase { time: t });
+        }
+        assert!(
+            self.params.external(),
+            "set_swashplate needs device.swashplate = external"
+        );
+        let mut report = StepReport::default();
+        let mut state = self.state;
+        // Moving the end of k1 stores (or releases) its energy: the swashplate's work.
+        let (w, _) = base;
+        state.swashplate_work +=
+            0.5 * self.params.k1 * ((x_c - w).powi(2) - (state.x_c - w).powi(2));
+        state.x_c = x_c;
+        state.v_c = v_c;
+        state.swashplate_acceleration = a_c;
+        let mut z = Augmented::zeros();
+        state.pack_into(&mut z);
+        (z[W], z[WD]) = base;
+        let mut cell = Cell {
+            p: &self.params,
+            linear: &self.linear,
+            flows: None,
+            state: &mut state,
+            report: &mut report,
+            log: self.event_log.as_mut(),
+            probes: &mut self.probes,
+            now: t,
+        };
+        cell.on_swashplate_jump(&mut z);
+        self.state = state;
+        Ok(report)
+    }
+
     /// The parameters.
     pub fn parameters(&self) -> &DeviceParameters {
         &self.params
@@ -1248,6 +1467,7 @@ impl DeviceState {
         z[VA] = self.v_a;
         z[XC] = self.x_c;
         z[VC] = self.v_c;
+        z[AC] = self.swashplate_acceleration;
     }
 }
 
@@ -1372,9 +1592,7 @@ impl Cell<'_> {
             let tau = earliest.map_or(remaining, |(tau, _)| tau);
             if tau > 0.0 {
                 let (z_tau, energy) = match (cached, earliest) {
-                    (Some(flow), None) => {
-                        (z_end, (z.dot(&(flow.viscous * z)), z.dot(&(flow.base * z))))
-                    }
+                    (Some(flow), None) => (z_end, flow.energy(&z)),
                     _ => {
                         let seg = segment
                             .get_or_insert_with(|| Segment::new(a, z, remaining, rate_bound));
@@ -1383,7 +1601,7 @@ impl Cell<'_> {
                         } else {
                             seg.state(tau)
                         };
-                        (z_tau, seg.energy(&self.linear.energy, tau))
+                        (z_tau, seg.energy(self.linear.energy(dynamics), tau))
                     }
                 };
                 z = self.accumulate(contact, &z, z_tau, energy, tau);
@@ -1419,6 +1637,7 @@ impl Cell<'_> {
             self.state.friction_dissipation,
             self.state.viscous_dissipation,
             self.state.base_work,
+            self.state.swashplate_work,
         ];
         if !finite.iter().all(|x| x.is_finite()) {
             return Err(DeviceError::NonFiniteState { time: t_start });
@@ -1473,25 +1692,28 @@ impl Cell<'_> {
     }
 
     /// Books the energy of a segment of length `tau` from `z0` to `z1` (`energy`: its viscous
-    /// dissipation and the pitch horn's work) and returns the end state (stuck velocities made equal).
+    /// dissipation and the work done on the device) and returns the end state (stuck velocities
+    /// made equal).
     fn accumulate(
         &mut self,
         contact: Contact,
         z0: &Augmented,
         mut z1: Augmented,
-        (viscous, work): (f64, f64),
+        energy: Energy,
         tau: f64,
     ) -> Augmented {
         let p = self.p;
-        self.state.viscous_dissipation += viscous;
-        self.state.base_work += work;
+        self.state.viscous_dissipation += energy.viscous;
+        self.state.base_work += energy.base;
+        self.state.swashplate_work += energy.swashplate;
         match contact {
             Contact::Slipping(_) => {
                 let slip = (z1[XA] - z0[XA]) - (z1[XC] - z0[XC]);
                 self.state.friction_dissipation += z0[FF] * slip;
             }
             Contact::Sticking => {
-                let v = (p.actuating_mass * z1[VA] + p.controlled_mass * z1[VC]) / p.total_mass();
+                let (sa, sc) = p.stick_shares();
+                let v = sa * z1[VA] + sc * z1[VC];
                 z1[VA] = v;
                 z1[VC] = v;
             }
@@ -1524,7 +1746,7 @@ impl Cell<'_> {
         let stick_force = stick_force_functional(p).eval(z);
         match (Contact::of(self.state), kind) {
             (Contact::Open, EventKind::RelativeVelocityZero) => {
-                // Open, the relative acceleration is the stick force times (1/m_a + 1/m_c).
+                // Open, the relative acceleration is the stick force over the pair's reduced mass.
                 if v_c * after(z[VA] - z[VC], stick_force) < 0.0 && dwell_over {
                     self.engage(true, stick_force, z);
                 }
@@ -1562,6 +1784,34 @@ impl Cell<'_> {
             }
             (Contact::Sticking, _) => {}
         }
+    }
+
+    /// The contact law after an imposed jump of an external swashplate's velocity
+    /// ([`Device::set_swashplate`]); `z` holds the state with the new velocity. It is the law
+    /// at an event: a slip whose relative velocity the jump brought to zero or past it is at
+    /// [`EventKind::RelativeVelocityZero`] (it sticks, or slips on the stick force's side), and
+    /// the switching law sees the new `x_c'` as at [`EventKind::ControlledVelocityZero`].
+    fn on_swashplate_jump(&mut self, z: &mut Augmented) {
+        let p = self.p;
+        // The jump is not a crossing: the law takes the new `x_c'`'s side.
+        let a = SystemMatrix::zeros();
+        match Contact::of(self.state) {
+            // The clamp carries the actuating mass to the swashplate's new velocity.
+            Contact::Sticking => self.stick_silently(z),
+            Contact::Slipping(direction) if (z[VA] - z[VC]) * direction <= 0.0 => {
+                self.on_event(EventKind::RelativeVelocityZero, z, &a);
+            }
+            Contact::Slipping(_) | Contact::Open if p.mode == DeviceMode::Switched => {
+                self.on_event(EventKind::ControlledVelocityZero, z, &a);
+            }
+            Contact::Slipping(_) | Contact::Open => {}
+        }
+        self.unpack(z);
+        self.state.friction_force = match Contact::of(self.state) {
+            Contact::Open => 0.0,
+            Contact::Slipping(direction) => direction * p.friction_capacity,
+            Contact::Sticking => stick_force_functional(p).eval(z),
+        };
     }
 
     /// Engages; `at_relative_rest` when the event was the relative velocity reaching zero.
@@ -1614,12 +1864,16 @@ impl Cell<'_> {
 
     /// Sticks, bringing both masses to their common (momentum) velocity; the relative kinetic energy
     /// this removes (rounding-small after a located slip, finite after a rigid clamp's impact) is
-    /// booked as friction dissipation.
+    /// booked as friction dissipation. An external swashplate keeps its velocity and does the
+    /// impulse's work on the actuating mass.
     fn stick_silently(&mut self, z: &mut Augmented) {
-        let (ma, mc) = (self.p.actuating_mass, self.p.controlled_mass);
+        let (sa, sc) = self.p.stick_shares();
         let v_rel = z[VA] - z[VC];
-        let v = (ma * z[VA] + mc * z[VC]) / (ma + mc);
-        self.state.friction_dissipation += 0.5 * ma * mc / (ma + mc) * v_rel * v_rel;
+        let v = sa * z[VA] + sc * z[VC];
+        self.state.friction_dissipation += 0.5 * self.p.pair_mass() * v_rel * v_rel;
+        if self.p.external() {
+            self.state.swashplate_work += self.p.actuating_mass * (v - z[VA]) * v;
+        }
         z[VA] = v;
         z[VC] = v;
         self.unpack(z);
@@ -1874,6 +2128,8 @@ mod tests {
             friction_dissipation: 0.0,
             viscous_dissipation: 0.0,
             base_work: 0.0,
+            swashplate_work: 0.0,
+            swashplate_acceleration: 0.0,
         }
     }
 
@@ -2656,5 +2912,231 @@ mod tests {
         d.log_events(false);
         d.step(0.05, 0.05, 1e-3, &base).unwrap();
         assert!(d.take_events().is_empty());
+    }
+
+    /// An unlocked device's actuating mass does not feel the swashplate: moving an external
+    /// swashplate as the internal one moves leaves it where the internal device has it, to
+    /// rounding, while the swashplate's position is replaced at every point.
+    #[test]
+    fn unlocked_actuating_mass_ignores_an_external_swashplate() {
+        let p = DeviceParameters {
+            mode: DeviceMode::Unlocked,
+            support_stiffness: 2e5,
+            support_damping: 20.0,
+            ..DeviceParameters::default()
+        };
+        let base = Harmonic {
+            amplitude: AMPLITUDE,
+            frequency: 180.0,
+        };
+        let external = DeviceParameters {
+            swashplate: Swashplate::External,
+            ..p
+        };
+        let mut inside = Device::new(p, 0.0, &base).unwrap();
+        let mut outside = Device::new(external, 0.0, &base).unwrap();
+        let h = 1e-4;
+        for k in 0..500 {
+            let t = k as f64 * h;
+            let s = *inside.state();
+            outside
+                .set_swashplate(t, [s.x_c, s.v_c, 0.0], base.at(t))
+                .unwrap();
+            assert_eq!(outside.state().x_c, s.x_c);
+            inside.step(t, h, h, &base).unwrap();
+            outside.step(t, h, h, &base).unwrap();
+            let (a, b) = (inside.state(), outside.state());
+            assert!((a.x_a - b.x_a).abs() <= 1e-12 * AMPLITUDE, "{k}");
+            assert!(
+                (a.v_a - b.v_a).abs() <= 1e-12 * AMPLITUDE * base.omega(),
+                "{k}"
+            );
+        }
+    }
+
+    /// The external device coupled to a swashplate integrated beside it, as a co-simulation
+    /// does it: each model sees the other's output at the start of the communication step,
+    /// held over it (the swashplate, `m_c x'' + c_s x' + k_s x = F`, integrated exactly for
+    /// the held force `F`). The largest difference of the swashplate's position from the
+    /// internal device's, over its largest `|x_c|`, at communication steps `steps`.
+    fn co_simulation_errors(p: DeviceParameters, base: &Harmonic, steps: &[f64]) -> Vec<f64> {
+        let stop = 0.05;
+        let external = DeviceParameters {
+            swashplate: Swashplate::External,
+            ..p
+        };
+        // The swashplate's flow with the force as a constant state: [x, v, F].
+        let (m, k, c) = (p.controlled_mass, p.support_stiffness, p.support_damping);
+        let a = SMatrix::<f64, 3, 3>::new(0.0, 1.0, 0.0, -k / m, -c / m, 1.0 / m, 0.0, 0.0, 0.0);
+        steps
+            .iter()
+            .map(|&h| {
+                let flow = (a * h).exp();
+                let n = (stop / h).round() as usize;
+                let mut inside = Device::new(p, 0.0, base).unwrap();
+                let mut outside = Device::new(external, 0.0, base).unwrap();
+                let mut swashplate = SVector::<f64, 3>::new(0.0, base.at(0.0).1, 0.0);
+                let (mut error, mut peak) = (0.0f64, 0.0f64);
+                let mut last_velocity = swashplate[1];
+                for i in 0..n {
+                    let t = i as f64 * h;
+                    let (w, w_dot) = base.at(t);
+                    // Jacobi, as libcosim: both models step from the values at t; the
+                    // acceleration by the backward difference of the velocities passed.
+                    swashplate[2] = outside.state().force_on_swashplate(&p, w, w_dot);
+                    let motion = [
+                        swashplate[0],
+                        swashplate[1],
+                        (swashplate[1] - last_velocity) / h,
+                    ];
+                    last_velocity = swashplate[1];
+                    outside.set_swashplate(t, motion, (w, w_dot)).unwrap();
+                    swashplate = flow * swashplate;
+                    inside.step(t, h, h, base).unwrap();
+                    outside.step(t, h, h, base).unwrap();
+                    let (xi, xo) = (inside.state().x_c, swashplate[0]);
+                    error = error.max((xi - xo).abs());
+                    peak = peak.max(xi.abs());
+                }
+                error / peak
+            })
+            .collect()
+    }
+
+    /// The external swashplate in a co-simulation with its swashplate reproduces the internal
+    /// device: the coupling error is first order in the communication step (each halving from
+    /// 100 to 12.5 us must cut it below 0.6 of the last; 0.5 expected) and within 1% of the
+    /// swashplate's motion at 12.5 us (180 Hz: omega h = 0.014), in every mode, with the
+    /// contact slipping when engaged (40 N). At the default 200 N the switched device falls
+    /// into its dwell-timed chatter about `x_c' = 0` here, whose switching pattern any
+    /// perturbation reshuffles: its trajectory then matches only to about 2% at every step
+    /// (the FMU tests compare its harmonic response instead).
+    #[test]
+    fn external_swashplate_co_simulation_converges_to_the_internal_one() {
+        let supported = DeviceParameters {
+            support_stiffness: 2e5,
+            support_damping: 20.0,
+            ..DeviceParameters::default()
+        };
+        let base = Harmonic {
+            amplitude: AMPLITUDE,
+            frequency: 180.0,
+        };
+        let steps = [1e-4, 5e-5, 2.5e-5, 1.25e-5];
+        for (name, mode) in [
+            ("unlocked", DeviceMode::Unlocked),
+            ("locked, slipping", DeviceMode::Locked),
+            ("switched", DeviceMode::Switched),
+        ] {
+            let p = DeviceParameters {
+                mode,
+                friction_capacity: 40.0,
+                ..supported
+            };
+            let errors = co_simulation_errors(p, &base, &steps);
+            println!(
+                "{name}: max |x_c error| / max |x_c| = {:?} at {steps:?} s",
+                errors
+                    .iter()
+                    .map(|e| format!("{e:.2e}"))
+                    .collect::<Vec<_>>()
+            );
+            assert!(errors.windows(2).all(|e| e[1] < 0.6 * e[0]), "{name}");
+            assert!(errors[3] < 0.01, "{name}: {:e}", errors[3]);
+        }
+    }
+
+    /// With an external swashplate the work of the pitch horn and of the swashplate equals the
+    /// change of stored energy plus the dissipation, to 1e-9 of the work (exact integration;
+    /// the impacts at the swashplate's velocity jumps are booked exactly), in every mode and
+    /// with a rigid clamp, under a swashplate moving at another frequency than the horn.
+    #[test]
+    fn external_swashplate_energy_balance_holds() {
+        let base = Harmonic {
+            amplitude: AMPLITUDE,
+            frequency: 130.0,
+        };
+        let swashplate = Harmonic {
+            amplitude: 0.6 * AMPLITUDE,
+            frequency: 47.0,
+        };
+        for (mode, capacity) in [
+            (DeviceMode::Unlocked, 200.0),
+            (DeviceMode::Locked, 60.0),
+            (DeviceMode::Switched, 200.0),
+            (DeviceMode::Switched, f64::INFINITY),
+        ] {
+            let p = DeviceParameters {
+                mode,
+                friction_capacity: capacity,
+                swashplate: Swashplate::External,
+                ..DeviceParameters::default()
+            };
+            let mut d = Device::new(p, 0.0, &base).unwrap();
+            let stored_start = d.stored_energy(base.at(0.0).0);
+            let h = 2e-4;
+            let mut events = 0;
+            for k in 0..1000 {
+                let t = k as f64 * h;
+                let (x, v) = swashplate.at(t);
+                let a = -(swashplate.omega() * swashplate.omega()) * x;
+                events += d.set_swashplate(t, [x, v, a], base.at(t)).unwrap().events;
+                events += d.step(t, h, 1e-4, &base).unwrap().events;
+            }
+            let s = *d.state();
+            let stored = d.stored_energy(base.at(0.2).0) - stored_start;
+            let work = s.base_work + s.swashplate_work;
+            let imbalance = work - stored - s.friction_dissipation - s.viscous_dissipation;
+            println!(
+                "{mode:?} F_max {capacity}: horn {:.4e} J, swashplate {:.4e} J, friction {:.4e} J, viscous {:.4e} J, imbalance {:.1e} ({events} events)",
+                s.base_work,
+                s.swashplate_work,
+                s.friction_dissipation,
+                s.viscous_dissipation,
+                imbalance / work.abs()
+            );
+            assert!((imbalance / s.viscous_dissipation).abs() < 1e-9);
+            assert!(s.swashplate_work != 0.0);
+            if mode != DeviceMode::Unlocked {
+                assert!(s.friction_dissipation > 0.0 && events > 0);
+            }
+        }
+    }
+
+    /// A rigid clamp stays stuck to an external swashplate through its velocity jumps: the
+    /// actuating mass moves with it (same velocity, the offset kept), and the swashplate moves
+    /// at the constant acceleration it was given.
+    #[test]
+    fn rigid_clamp_follows_an_external_swashplate() {
+        let p = DeviceParameters {
+            mode: DeviceMode::Locked,
+            friction_capacity: f64::INFINITY,
+            swashplate: Swashplate::External,
+            ..DeviceParameters::default()
+        };
+        let base = Harmonic {
+            amplitude: AMPLITUDE,
+            frequency: 100.0,
+        };
+        let swashplate = Harmonic {
+            amplitude: 0.5 * AMPLITUDE,
+            frequency: 60.0,
+        };
+        let mut d = Device::new(p, 0.0, &base).unwrap();
+        let h = 1e-4;
+        for k in 0..200 {
+            let t = k as f64 * h;
+            let (x, v) = swashplate.at(t);
+            let a = -(swashplate.omega() * swashplate.omega()) * x;
+            d.set_swashplate(t, [x, v, a], base.at(t)).unwrap();
+            let offset = d.state().x_a - d.state().x_c;
+            let r = d.step(t, h, h, &base).unwrap();
+            let s = d.state();
+            assert_eq!(r.events, 0);
+            assert!(s.sticking && s.v_a == s.v_c);
+            assert!((s.v_c - (v + a * h)).abs() < 1e-15);
+            assert!((s.x_a - s.x_c - offset).abs() < 1e-15);
+            assert!((s.x_c - (x + v * h + 0.5 * a * h * h)).abs() < 1e-15);
+        }
     }
 }

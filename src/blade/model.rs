@@ -351,7 +351,7 @@ pub struct DeviceRecord {
 
 /// Values of a [`DeviceRecord`] in [`BladeState::to_vec`], with the device force model of the
 /// tangent anchor's drive (3).
-const DEVICE_LEN: usize = 16;
+const DEVICE_LEN: usize = 18;
 
 impl DeviceRecord {
     fn to(&self, anchor_force: [f64; 3], out: &mut Vec<f64>) {
@@ -370,6 +370,8 @@ impl DeviceRecord {
             s.friction_dissipation,
             s.viscous_dissipation,
             s.base_work,
+            s.swashplate_work,
+            s.swashplate_acceleration,
             self.grid_origin,
         ]);
         out.extend_from_slice(&anchor_force);
@@ -400,13 +402,15 @@ impl DeviceRecord {
             friction_dissipation: v[9],
             viscous_dissipation: v[10],
             base_work: v[11],
+            swashplate_work: v[12],
+            swashplate_acceleration: v[13],
         };
         Ok((
             Self {
                 state,
-                grid_origin: v[12],
+                grid_origin: v[14],
             },
-            [v[13], v[14], v[15]],
+            [v[15], v[16], v[17]],
         ))
     }
 }
@@ -470,7 +474,7 @@ impl BladeState {
 
     /// Flat layout: `[n, t, psi, eta, theta, has_anchor, q, q', q'', a,
     /// (dt, frame(23), pitch(3), downwash, q, q', q'') if has_anchor, inflow,
-    /// (device state (12), grid origin, anchor's device force model (3)) with the device]`.
+    /// (device state (14), grid origin, anchor's device force model (3)) with the device]`.
     pub fn to_vec(&self) -> Vec<f64> {
         let n = self.q.len();
         let mut v = Vec::with_capacity(7 + 7 * n + 20);

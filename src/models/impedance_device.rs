@@ -163,6 +163,7 @@ pub fn parameters_from(values: &Values, first: u32) -> Result<DeviceParameters, 
         min_dwell: real(vr::MIN_DWELL),
         support_stiffness: real(vr::SUPPORT_STIFFNESS),
         support_damping: real(vr::SUPPORT_DAMPING),
+        swashplate: Default::default(),
     };
     p.validate().map_err(|e| e.to_string())?;
     Ok(p)
@@ -345,6 +346,8 @@ fn save_device_state(s: &DeviceState, w: &mut StateWriter) {
         s.friction_dissipation,
         s.viscous_dissipation,
         s.base_work,
+        s.swashplate_work,
+        s.swashplate_acceleration,
     ] {
         w.f64(x);
     }
@@ -367,5 +370,7 @@ fn load_device_state(r: &mut StateReader) -> Result<DeviceState, String> {
         friction_dissipation: r.f64()?,
         viscous_dissipation: r.f64()?,
         base_work: r.f64()?,
+        swashplate_work: r.f64()?,
+        swashplate_acceleration: r.f64()?,
     })
 }
