@@ -10,7 +10,7 @@ use super::kinematics::RotorSpeed;
 use super::loads::DeviceOutputs;
 use super::model::{BladeConfig, BladeInputs, BladeModel, BladeState, Structure};
 use super::testing::{assert_jacobians_match_finite_differences, sample_state};
-use crate::device::{Device, DeviceMode, DeviceParameters};
+use crate::device::{Device, DeviceMode, DeviceParameters, Swashplate};
 
 /// The seed blade on an articulated hub: flap hinge 5 cm from the shaft, lag hinge 3 cm
 /// further with a damper, the pitch bearing and a 5 cm leading-edge horn 4 cm beyond it.
@@ -387,4 +387,138 @@ fn floating_device_holds_no_static_pitch() {
     );
     assert!(pitch[0] > 0.05);
     assert!(pitch[1].abs() < 1e-3);
+}
+
+/// The device of [`external_swashplate_case`] with its swashplate here or external.
+fn supported_device(mode: DeviceMode, swashplate: Swashplate) -> DeviceParameters {
+    DeviceParameters {
+        mode,
+        friction_capacity: 2.5,
+        support_stiffness: 1e6,
+        support_damping: 20.0,
+        swashplate,
+        ..DeviceParameters::default()
+    }
+}
+
+/// The seed blade in hover at 206 rad/s and 0.1 rad collective under a 6/rev flap load of
+/// 2000 N/m (x/R)^2, with the device (`mode`, support 1e6 N/m) in place of the link, from the
+/// steady start; `swashplate` at the height `start` (external).
+fn external_swashplate_case(mode: DeviceMode, swashplate: Swashplate) -> BladeModel {
+    let mut cfg = articulated(
+        8,
+        PitchRestraint::Device(supported_device(mode, swashplate)),
+    );
+    cfg.solver.step = 1.25e-4;
+    let aero = AeroConfig {
+        enabled: true,
+        hh_amplitude: 2000.0,
+        hh_harmonic: 6,
+        ..AeroConfig::default()
+    };
+    let mut m = BladeModel::with_aero(cfg, aero).unwrap();
+    m.set_controls(PitchControls {
+        collective: 0.1,
+        ..PitchControls::default()
+    })
+    .unwrap();
+    m
+}
+
+/// The blade on the device with an external swashplate, coupled to a swashplate integrated
+/// beside it as a co-simulation does (each model sees the other's output at the step's
+/// start, held over the step; the swashplate `m_c x'' + c_s x' + k_s (x - x_rest) = F`
+/// integrated exactly for the held pitch-link force `F`, its spring relaxed at the internal
+/// swashplate's rest `x_rest`), against the device with the swashplate inside, over 0.15 s:
+/// the largest differences of the swashplate's height and of the root pitch, over their
+/// internal ranges, at communication steps `steps`.
+fn external_swashplate_errors(mode: DeviceMode, steps: &[f64]) -> Vec<(f64, f64)> {
+    let stop: f64 = 0.15;
+    let p = supported_device(mode, Swashplate::Internal);
+    let mut inside = external_swashplate_case(mode, Swashplate::Internal);
+    let inputs = hover(206.0);
+    inside.initialize_steady(0.0, &inputs).unwrap();
+    let dt: f64 = 1.25e-4;
+    let n = (stop / dt).round() as usize;
+    let mut reference = vec![(
+        inside.outputs().device.swashplate_position,
+        inside.outputs().pitch_link.root_pitch,
+    )];
+    for k in 0..n {
+        inside.step(k as f64 * dt, dt, &inputs).unwrap();
+        let o = inside.outputs();
+        reference.push((o.device.swashplate_position, o.pitch_link.root_pitch));
+    }
+    let range = |f: fn(&(f64, f64)) -> f64| {
+        let (lo, hi) = reference
+            .iter()
+            .map(f)
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), x| {
+                (l.min(x), h.max(x))
+            });
+        hi - lo
+    };
+    let (z_range, pitch_range) = (range(|r| r.0), range(|r| r.1));
+    // The internal swashplate's rest (its support relaxed) and its start.
+    let (rest, _) = inside.structure.swashplate_rest([0.1, 0.0, 0.0]);
+    let start = reference[0].0;
+    let (m, k, c) = (p.controlled_mass, p.support_stiffness, p.support_damping);
+    // [x - x_rest, v, F]: the swashplate's exact flow under a held force.
+    let a = nalgebra::Matrix3::new(0.0, 1.0, 0.0, -k / m, -c / m, 1.0 / m, 0.0, 0.0, 0.0);
+    steps
+        .iter()
+        .map(|&h| {
+            let flow = (a * h).exp();
+            let mut outside = external_swashplate_case(mode, Swashplate::External);
+            let mut inputs = hover(206.0);
+            inputs.swashplate = [start, 0.0];
+            outside.initialize_steady(0.0, &inputs).unwrap();
+            let mut swashplate = nalgebra::Vector3::new(start - rest, 0.0, 0.0);
+            let stride = (h / dt).round() as usize;
+            let (mut dz, mut dpitch) = (0.0f64, 0.0f64);
+            for i in 0..n / stride {
+                let t = (i * stride) as f64 * dt;
+                // Jacobi: both from the values at t.
+                swashplate[2] = outside.outputs().pitch_link.force;
+                inputs.swashplate = [swashplate[0] + rest, swashplate[1]];
+                outside.step(t, h, &inputs).unwrap();
+                swashplate = flow * swashplate;
+                let (z, pitch) = reference[(i + 1) * stride];
+                dz = dz.max((swashplate[0] + rest - z).abs());
+                dpitch = dpitch.max((outside.outputs().pitch_link.root_pitch - pitch).abs());
+            }
+            (dz / z_range, dpitch / pitch_range)
+        })
+        .collect()
+}
+
+/// `device.swashplate = external` coupled to the swashplate it leaves out gives the internal
+/// swashplate's result within the coupling error of the communication step: first order
+/// (each halving of the step from 0.5 ms to 0.125 ms, the blade's solver step, cuts the
+/// differences to less than 0.6 of the last; 0.5 expected), and at 0.125 ms within 8% of the
+/// swashplate's range and 1.5% of the root pitch's (measured: 5.6-6.3% and 0.5-0.8%), in
+/// every mode of the device, the contact slipping and switching. (At 1 ms, omega h = 1.06 for
+/// the swashplate on its support: the explicit coupling is then off by twice the range.)
+#[test]
+fn external_swashplate_gives_the_internal_one_within_the_coupling_error() {
+    let steps = [5e-4, 2.5e-4, 1.25e-4];
+    for mode in [
+        DeviceMode::Unlocked,
+        DeviceMode::Locked,
+        DeviceMode::Switched,
+    ] {
+        let errors = external_swashplate_errors(mode, &steps);
+        println!(
+            "{mode:?}: (swashplate, root pitch) differences over their ranges {:?} at {steps:?} s",
+            errors
+                .iter()
+                .map(|(z, p)| format!("({z:.2e}, {p:.2e})"))
+                .collect::<Vec<_>>()
+        );
+        for e in errors.windows(2) {
+            assert!(e[1].0 < 0.6 * e[0].0 && e[1].1 < 0.6 * e[0].1, "{mode:?}");
+        }
+        let (z, pitch) = errors[errors.len() - 1];
+        assert!(z < 0.08 && pitch < 0.015, "{mode:?}");
+    }
 }

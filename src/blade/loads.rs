@@ -135,6 +135,8 @@ pub struct DeviceOutputs {
     pub work_on_blade: f64,
     /// Kinetic energy of the masses plus the springs' energy.
     pub stored_energy: f64,
+    /// Work done on the device by an external swashplate.
+    pub swashplate_work: f64,
 }
 
 /// All outputs at the state's time.
@@ -409,8 +411,10 @@ impl BladeModel {
             let (rest, rest_rate) = self.structure.swashplate_rest(drive.controls);
             out.horn_displacement = w + rest;
             out.horn_velocity = w_dot + rest_rate;
-            // The device's reaction on the swashplate side.
-            out.force = -self.device_force_now(drive.controls);
+            // What the swashplate receives: k1, c1 and the friction.
+            if let (Some((_, p)), Some(record)) = (&self.structure.device, &self.state.device) {
+                out.force = record.state.force_on_swashplate(p, w, w_dot);
+            }
             return out;
         }
         let Some(link) = &self.structure.link else {
@@ -463,6 +467,7 @@ impl BladeModel {
             dissipated_energy: s.friction_dissipation + s.viscous_dissipation,
             friction_dissipation: s.friction_dissipation,
             work_on_blade: -s.base_work,
+            swashplate_work: s.swashplate_work,
             stored_energy: s.kinetic_energy(p) + s.potential_energy(p, w),
         }
     }

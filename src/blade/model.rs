@@ -61,7 +61,7 @@ use super::loads::STATION_COUNT;
 use super::pitch_link::{HornHeightJet, PitchLinkGeometry};
 use super::scalar::{Dual, Over, Real};
 use super::section::SectionProperties;
-use crate::device::{BaseMotion, Device, DeviceParameters, DeviceState};
+use crate::device::{BaseMotion, Device, DeviceParameters, DeviceState, Swashplate};
 use serde::{Deserialize, Serialize};
 
 /// Unknowns per node: `[u, u', v, v', w, w', phi, phi']`.
@@ -293,6 +293,10 @@ pub struct BladeInputs {
     /// Root pitch (rigid pitch link): angle, rate, acceleration (rad, rad/s, rad/s^2).
     pub pitch: [f64; 3],
     pub loads: ExternalLoads,
+    /// An external swashplate's height and its rate (hub Z, m and m/s) at the step's start
+    /// (the device with `Swashplate::External`; unused otherwise).
+    #[serde(default)]
+    pub swashplate: [f64; 2],
 }
 
 /// What one [`BladeModel::step`] did.
@@ -347,11 +351,14 @@ pub struct DeviceRecord {
     pub state: DeviceState,
     /// Where the device's grid of internal steps is anchored (its start time), s.
     pub grid_origin: f64,
+    /// An external swashplate's last input: its time (s) and velocity (m/s), from which the
+    /// next step's acceleration is estimated ([`BladeModel::step`]).
+    pub swashplate_input: [f64; 2],
 }
 
 /// Values of a [`DeviceRecord`] in [`BladeState::to_vec`], with the device force model of the
 /// tangent anchor's drive (3).
-const DEVICE_LEN: usize = 18;
+const DEVICE_LEN: usize = 20;
 
 impl DeviceRecord {
     fn to(&self, anchor_force: [f64; 3], out: &mut Vec<f64>) {
@@ -373,6 +380,8 @@ impl DeviceRecord {
             s.swashplate_work,
             s.swashplate_acceleration,
             self.grid_origin,
+            self.swashplate_input[0],
+            self.swashplate_input[1],
         ]);
         out.extend_from_slice(&anchor_force);
     }
@@ -409,8 +418,9 @@ impl DeviceRecord {
             Self {
                 state,
                 grid_origin: v[14],
+                swashplate_input: [v[15], v[16]],
             },
-            [v[15], v[16], v[17]],
+            [v[17], v[18], v[19]],
         ))
     }
 }
@@ -474,7 +484,7 @@ impl BladeState {
 
     /// Flat layout: `[n, t, psi, eta, theta, has_anchor, q, q', q'', a,
     /// (dt, frame(23), pitch(3), downwash, q, q', q'') if has_anchor, inflow,
-    /// (device state (14), grid origin, anchor's device force model (3)) with the device]`.
+    /// (device state (14), grid origin, swashplate input (2), anchor's device force model (3)) with the device]`.
     pub fn to_vec(&self) -> Vec<f64> {
         let n = self.q.len();
         let mut v = Vec::with_capacity(7 + 7 * n + 20);
@@ -897,9 +907,11 @@ impl Structure {
     /// The device's static force on the horn tip as the affine model `[f0, kw, cw]` of
     /// [`Drive::device_force`]: the swashplate on k1 and its support in series, `-k1 k_s / (k1 +
     /// k_s)` per metre of the tip above the rest (the actuating mass floats on k2 and carries
-    /// nothing); zero without the device or without a support.
-    pub fn device_static_force(&self) -> [f64; 3] {
+    /// nothing); zero without the device or without a support. An external swashplate held
+    /// at the height `swashplate` (m) pulls through k1 alone: `k1 (swashplate - w)`.
+    pub fn device_static_force(&self, swashplate: f64) -> [f64; 3] {
         match &self.device {
+            Some((_, p)) if p.swashplate == Swashplate::External => [p.k1 * swashplate, -p.k1, 0.0],
             Some((_, p)) => [
                 0.0,
                 -p.k1 * p.support_stiffness / (p.k1 + p.support_stiffness),
@@ -915,10 +927,14 @@ impl Structure {
     /// device from it leaves its springs' extensions and the friction law unchanged and puts the
     /// servos' rest in its support spring; the inertia of the rest's own acceleration on the
     /// device's masses (`m d^2 z_rest / dt^2`, zero for a constant collective) is left out.
+    /// An external swashplate sets the pitch itself: the device measures from hub Z = 0.
     pub fn swashplate_rest(&self, controls: [f64; 3]) -> (f64, f64) {
-        let Some((g, _)) = self.device.as_ref() else {
+        let Some((g, p)) = self.device.as_ref() else {
             return (0.0, 0.0);
         };
+        if p.swashplate == Swashplate::External {
+            return (0.0, 0.0);
+        }
         let rest = g.swashplate_motion(controls);
         (rest.value, rest.rate)
     }
@@ -1802,6 +1818,43 @@ impl BladeModel {
         d
     }
 
+    /// An external swashplate's motion from `inputs` at the step's start, with the acceleration
+    /// estimated from the velocity's change since the last input (zero at the first step): the
+    /// held inputs of the communication step ([`Device::set_swashplate`]). Nothing otherwise.
+    fn impose_swashplate(&mut self, inputs: &BladeInputs) -> Result<(), BladeError> {
+        let external = matches!(&self.structure.device,
+            Some((_, p)) if p.swashplate == Swashplate::External);
+        if !external || self.state.device.is_none() {
+            return Ok(());
+        }
+        let drive = self.drive_with(inputs, &self.controls);
+        let base = self
+            .structure
+            .horn_motion(drive.controls, &self.state.q, &self.state.qd)
+            .map(|(w, w_dot, _)| (w, w_dot))
+            .expect("the device");
+        let t = self.state.time;
+        let record = self.state.device.as_mut().expect("the device's state");
+        let [x, v] = inputs.swashplate;
+        let [t_last, v_last] = record.swashplate_input;
+        let a = if t > t_last {
+            (v - v_last) / (t - t_last)
+        } else {
+            record.state.swashplate_acceleration
+        };
+        let (engine, _) = self.device.as_mut().expect("the device");
+        engine.set_state(record.state);
+        engine
+            .set_swashplate(t, [x, v, a], base)
+            .map_err(|e| BladeError::Device {
+                time: t,
+                message: format!("swashplate.position_input, swashplate.velocity_input: {e}"),
+            })?;
+        record.state = *engine.state();
+        record.swashplate_input = [t, v];
+        Ok(())
+    }
+
     /// Turns the log of the device's internal steps on (kept until
     /// [`take_device_steps`](Self::take_device_steps)) or off. The steps of a
     /// [`step`](Self::step) that fails stay in it.
@@ -1996,7 +2049,7 @@ impl BladeModel {
                 .structure
                 .drive(psi, w, 0.0, [inputs.pitch[0] + c[0], 0.0, 0.0]);
             d.downwash = downwash;
-            d.device_force = self.structure.device_static_force();
+            d.device_force = self.structure.device_static_force(inputs.swashplate[0]);
             d
         };
         self.structure
@@ -2038,11 +2091,17 @@ impl BladeModel {
                     message: e.to_string(),
                 })?;
             let mut start = *engine.state();
-            start.x_c = p.k1 * w / (p.k1 + p.support_stiffness);
+            if p.swashplate == Swashplate::External {
+                // Where the swashplate's model has it (k1 carries the static force).
+                [start.x_c, start.v_c] = inputs.swashplate;
+            } else {
+                start.x_c = p.k1 * w / (p.k1 + p.support_stiffness);
+            }
             engine.set_state(start);
             self.state.device = Some(DeviceRecord {
                 state: start,
                 grid_origin: t0,
+                swashplate_input: [t0, inputs.swashplate[1]],
             });
             self.device = Some((engine, t0));
         }
@@ -2111,6 +2170,10 @@ impl BladeModel {
         let n_sub = ((h / self.config.solver.step) - 1e-9).ceil().max(1.0) as usize;
         let dt = h / n_sub as f64;
         self.backup.clone_from(&self.state);
+        if let Err(e) = self.impose_swashplate(inputs) {
+            std::mem::swap(&mut self.state, &mut self.backup);
+            return Err(e);
+        }
         let mut report = StepReport {
             substeps: n_sub,
             ..Default::default()

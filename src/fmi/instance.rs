@@ -203,16 +203,18 @@ impl<M: Model> Instance<M> {
             }
             var.check(*value).map_err(Refusal::error)?;
         }
-        let mut parameter_changed = false;
+        let mut changed = false;
         for (vr, value) in vrs.iter().zip(values) {
             if self.values.get(*vr) != *value {
-                parameter_changed |= self.vars[*vr as usize].kind != Kind::Input;
+                changed = true;
                 self.values.set(*vr, *value);
             }
         }
         self.outputs_stale = true;
         if phase == SetPhase::BeforeInit {
-            if parameter_changed {
+            // The start is built from the parameters and the inputs at the start time (e.g. a
+            // steady start against an external swashplate's height): either changes it.
+            if changed {
                 self.model = None;
             }
         } else if let Some(model) = &mut self.model {

@@ -13,7 +13,7 @@ use crate::blade::{
     BladeConfig, BladeError, BladeInputs, BladeModel, BladeOutputs, BladeState, ExternalLoads,
     RotorSpeed, STATION_COUNT, SectionProperties, SolverSettings, SpinUp,
 };
-use crate::device::DeviceParameters;
+use crate::device::{DeviceParameters, Swashplate};
 use crate::fmi::logging::Logger;
 use crate::fmi::model::{DefaultExperiment, Model, ModelInfo, StepError, Values};
 use crate::fmi::serialization::{StateReader, StateWriter};
@@ -70,6 +70,21 @@ pub const PITCH_LINK: EnumType = EnumType {
         (
             "device",
             "The impedance control device (device.*) in place of the link: the root pitch is an unknown held by the device's springs, its swashplate on the support spring device.support_stiffness",
+        ),
+    ],
+};
+
+/// `device.swashplate`.
+pub const SWASHPLATE: EnumType = EnumType {
+    name: "SwashplateType",
+    items: &[
+        (
+            "internal",
+            "The device's controlled mass on its support spring device.support_stiffness and damper, integrated here",
+        ),
+        (
+            "external",
+            "Another model's: its motion comes in as swashplate.position_input and swashplate.velocity_input (hub Z), and pitch_link.force, the device's force on it, goes out; device.controlled_mass and device.support_* are not used",
         ),
     ],
 };
@@ -142,6 +157,7 @@ pub struct Refs {
     lag_hinge_stiffness: u32,
     lag_damper: u32,
     pitch_link_type: u32,
+    swashplate_type: u32,
     /// The first of the `device.*` parameters ([`impedance_device::parameter_variables`]).
     device_first: u32,
     device_engaged: u32,
@@ -178,6 +194,8 @@ pub struct Refs {
     cyclic_cos: u32,
     cyclic_sin: u32,
     station_load: [[u32; 3]; STATION_COUNT],
+    swashplate_position_input: u32,
+    swashplate_velocity_input: u32,
     // outputs
     scalar_outputs: Vec<(u32, ScalarOutput)>,
     station_outputs: [Vec<(u32, StationOutput)>; STATION_COUNT],
@@ -437,6 +455,15 @@ pub fn table() -> (Vec<Variable>, Refs) {
     for v in device_vars {
         b.add(v);
     }
+    r.swashplate_type = b.add(
+        Variable::enumeration(
+            "device.swashplate",
+            Kind::FixedParameter,
+            &SWASHPLATE,
+            "Where the device's swashplate is (device.pitch_link = device): integrated here, or another model's, coupled through swashplate.position_input, swashplate.velocity_input and pitch_link.force",
+        )
+        .start(1),
+    );
     r.gravity = b.add(
         real_param(
             "environment.gravity",
@@ -704,8 +731,26 @@ pub fn table() -> (Vec<Variable>, Refs) {
             b.add(Variable::real(format!("station[{n}].load_pitch"), Kind::Input, "N.m/m", &format!("External pitching moment per unit length about the elastic axis at x/R = {x:.1}")).start(0.0)),
         ];
     }
+    r.swashplate_position_input = b.add(
+        Variable::real(
+            "swashplate.position_input",
+            Kind::Input,
+            "m",
+            "External swashplate's height at the pitch link, hub Z (device.swashplate = external; unused otherwise); held over the step with swashplate.velocity_input and the acceleration their change implies",
+        )
+        .start(0.0),
+    );
+    r.swashplate_velocity_input = b.add(
+        Variable::real(
+            "swashplate.velocity_input",
+            Kind::Input,
+            "m/s",
+            "Rate of swashplate.position_input (device.swashplate = external)",
+        )
+        .start(0.0),
+    );
 
-    let scalars: [(&str, &'static str, &str, ScalarOutput); 48] = [
+    let scalars: [(&str, &'static str, &str, ScalarOutput); 49] = [
         ("rotor.omega", "rad/s", "Rotor speed Omega", |o| o.omega),
         (
             "rotor.azimuth",
@@ -846,7 +891,7 @@ pub fn table() -> (Vec<Variable>, Refs) {
         (
             "pitch_link.force",
             "N",
-            "Force of the pitch link, or of the device, on the swashplate side, positive up (hub +Z): minus its force on the pitch horn (articulated hub with a pitch horn; 0 otherwise)",
+            "Force of the pitch link on the swashplate, positive up (hub +Z): the rigid link's, or the device's through k1, c1 and the actuating mass's friction (device.pitch_link = device; with device.swashplate = external the force for the swashplate's model); articulated hub with a pitch horn, 0 otherwise",
             |o| o.pitch_link.force,
         ),
         (
@@ -912,8 +957,14 @@ pub fn table() -> (Vec<Variable>, Refs) {
         (
             "device.stored_energy",
             "J",
-            "Kinetic energy of the device's masses plus the energy of its springs",
+            "Kinetic energy of the device's masses plus the energy of its springs (with device.swashplate = external: the actuating mass, k1 and k2)",
             |o| o.device.stored_energy,
+        ),
+        (
+            "device.swashplate_work",
+            "J",
+            "Work done on the device by the external swashplate since the start (device.swashplate = external; 0 otherwise): it and minus device.work_on_blade go into device.stored_energy and device.dissipated_energy",
+            |o| o.device.swashplate_work,
         ),
         (
             "energy.kinetic",
@@ -1100,8 +1151,22 @@ fn config(values: &Values, r: &Refs) -> Result<BladeConfig, String> {
                 .into(),
         );
     }
+    let external = values.integer(r.swashplate_type) == 2;
+    if external && !with_device {
+        return Err(
+            "device.swashplate = external needs device.pitch_link = device (the external swashplate is the device's)"
+                .into(),
+        );
+    }
     let device = if with_device {
-        impedance_device::parameters_from(values, r.device_first)?
+        DeviceParameters {
+            swashplate: if external {
+                Swashplate::External
+            } else {
+                Swashplate::Internal
+            },
+            ..impedance_device::parameters_from(values, r.device_first)?
+        }
     } else {
         DeviceParameters::default()
     };
@@ -1236,6 +1301,10 @@ impl RotorBlade {
             },
             pitch: [0.0; 3],
             loads,
+            swashplate: [
+                values.real(r.swashplate_position_input),
+                values.real(r.swashplate_velocity_input),
+            ],
         }
     }
 }
@@ -1365,6 +1434,7 @@ impl Model for RotorBlade {
         w.f64s(&l.station_flap);
         w.f64s(&l.station_lag);
         w.f64s(&l.station_pitch);
+        w.f64s(&inputs.swashplate);
         let c = self.blade.controls();
         w.f64s(&[c.collective, c.cyclic_cos, c.cyclic_sin]);
         let state = self.blade.state().to_vec();
@@ -1400,10 +1470,12 @@ impl Model for RotorBlade {
         let state =
             BladeState::from_slice(&flat, model.blade.dof_count()).map_err(|e| e.to_string())?;
         model.blade.set_state(state).map_err(|e| e.to_string())?;
+        let swashplate = r.f64s(2)?;
         model.blade.set_inputs(BladeInputs {
             rotor,
             pitch: [p[0], p[1], p[2]],
             loads,
+            swashplate: [swashplate[0], swashplate[1]],
         });
         model
             .blade
