@@ -265,6 +265,7 @@ struct Fmu {
 impl Fmu {
     fn new() -> Self {
         let entry = rotorblade::models::all()
+            .expect("the model table builds")
             .into_iter()
             .find(|m| m.description.info.model_identifier == "RotorBlade")
             .expect("RotorBlade is exported");
@@ -277,7 +278,7 @@ impl Fmu {
             .collect();
         let every = vars.iter().filter(|v| v.kind == Kind::Output).count();
         assert_eq!(every, outputs.len(), "every output is a Real");
-        let mut c = (entry.instantiate)(entry.guid.clone(), Logger::silent());
+        let mut c = entry.instantiate(Logger::silent());
         c.setup_experiment(0.0, Some(seconds(SEGMENTS))).unwrap();
         c.enter_initialization_mode().unwrap();
         c.exit_initialization_mode().unwrap();

@@ -22,6 +22,7 @@ struct Bench {
 
 fn instance(id: &str) -> Bench {
     let entry = rotorblade::models::all()
+        .expect("the model table builds")
         .into_iter()
         .find(|m| m.description.info.model_identifier == id)
         .expect("model exists");
@@ -35,7 +36,7 @@ fn instance(id: &str) -> Bench {
             .collect()
     };
     let (outputs, inputs) = (reals(Kind::Output), reals(Kind::Input));
-    let mut component = (entry.instantiate)(entry.guid.clone(), Logger::silent());
+    let mut component = entry.instantiate(Logger::silent());
     component.setup_experiment(0.0, None).unwrap();
     component.enter_initialization_mode().unwrap();
     component.exit_initialization_mode().unwrap();

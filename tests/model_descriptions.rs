@@ -8,7 +8,23 @@ use rotorblade::fmi::description::Description;
 #[test]
 fn checked_in_descriptions_are_current() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("modelDescription");
-    for m in rotorblade::models::all() {
+    let models = rotorblade::models::all().expect("the model table builds");
+    // One file per model and variant, and no file of a model that is gone.
+    let mut on_disk: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap_or_else(|e| panic!("{}: {e}", dir.display()))
+        .map(|f| f.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    let mut expected: Vec<String> = models
+        .iter()
+        .map(|m| format!("{}.xml", m.description.info.model_identifier))
+        .collect();
+    on_disk.sort();
+    expected.sort();
+    assert_eq!(
+        on_disk, expected,
+        "modelDescription/ holds other files than the models and variants; run `make descriptions`"
+    );
+    for m in models {
         let id = m.description.info.model_identifier;
         let path = dir.join(format!("{id}.xml"));
         let on_disk = std::fs::read_to_string(&path)
@@ -23,7 +39,7 @@ fn checked_in_descriptions_are_current() {
 
 #[test]
 fn tables_pass_their_own_checks() {
-    for m in rotorblade::models::all() {
+    for m in rotorblade::models::all().expect("the model table builds") {
         m.description
             .check()
             .unwrap_or_else(|e| panic!("{}: {e}", m.description.info.model_identifier));
@@ -38,7 +54,7 @@ fn tables_pass_their_own_checks() {
 
 #[test]
 fn the_guid_changes_with_the_interface() {
-    for m in rotorblade::models::all() {
+    for m in rotorblade::models::all().expect("the model table builds") {
         let base = m.description.guid();
         let mut changed: Description = m.description.clone();
         changed.variables[0].description.push_str(" (changed)");

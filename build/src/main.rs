@@ -5,7 +5,8 @@
 //! fmu-build --descriptions DIR          write each modelDescription.xml into DIR (the checked-in copies)
 //! ```
 //! The binary is the library's cdylib (`cargo build --release --lib`), copied into each FMU
-//! under the FMU's model identifier; at instantiation it picks the model by GUID.
+//! under the FMU's model identifier; at instantiation it picks the model by GUID. Variants (a
+//! model with other start values, `rotorblade::models`) are built like models.
 
 use std::fs;
 use std::io::Write;
@@ -13,7 +14,7 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use rotorblade::fmi::description::{Description, number};
-use rotorblade::fmi::variables::{Value, VarType};
+use rotorblade::fmi::variables::{Value, VarType, Variable};
 use zip::write::SimpleFileOptions;
 
 fn main() -> ExitCode {
@@ -50,7 +51,7 @@ fn run(args: Vec<String>) -> Result<(), String> {
             _ => return Err(format!("unexpected argument {a}; see --help")),
         }
     }
-    let models = rotorblade::models::all();
+    let models = rotorblade::models::all()?;
     for m in &models {
         m.description
             .check()
@@ -62,7 +63,7 @@ fn run(args: Vec<String>) -> Result<(), String> {
             let path = dir.join(format!("{}.xml", m.description.info.model_identifier));
             fs::write(&path, m.description.to_xml())
                 .map_err(|e| format!("{}: {e}", path.display()))?;
-            println!("wrote {}", path.display());
+            println!("wrote {}{}", path.display(), variant_note(&m.description));
         }
         return Ok(());
     }
@@ -80,13 +81,43 @@ fn run(args: Vec<String>) -> Result<(), String> {
         write_fmu(&path, &m.description, &binary)
             .map_err(|e| format!("{}: {e}", path.display()))?;
         println!(
-            "built {} ({} variables, GUID {})",
+            "built {} ({} variables, GUID {}){}",
             path.display(),
             m.description.variables.len(),
-            m.guid
+            m.guid,
+            variant_note(&m.description)
         );
     }
     Ok(())
+}
+
+/// For a variant, what it presets (`""` for a model), for the output lines.
+fn variant_note(d: &Description) -> String {
+    let Some(of) = &d.variant else {
+        return String::new();
+    };
+    let presets: Vec<String> = of
+        .presets
+        .iter()
+        .map(|(vr, _)| {
+            let v = &d.variables[*vr as usize];
+            format!("{} = {}", v.name, start_text(v, v.start))
+        })
+        .collect();
+    format!(": variant of {} with {}", of.base, presets.join(", "))
+}
+
+/// A start value as the documentation writes it: Enumerations by item name.
+fn start_text(v: &Variable, start: Option<Value>) -> String {
+    match (&v.ty, start) {
+        (VarType::Enumeration(e), Some(Value::Integer(i))) => e
+            .name_of(i)
+            .map(|n| n.to_string())
+            .unwrap_or_else(|| i.to_string()),
+        (_, Some(Value::Real(x))) => number(x),
+        (_, Some(other)) => other.to_string(),
+        (_, None) => String::new(),
+    }
 }
 
 fn write_fmu(path: &Path, d: &Description, binary: &[u8]) -> Result<(), String> {
@@ -176,6 +207,29 @@ fn documentation(d: &Description) -> String {
             escape(&v.description),
         ));
     }
+    let variant = match &d.variant {
+        None => String::new(),
+        Some(of) => {
+            let presets: String = of
+                .presets
+                .iter()
+                .map(|(vr, base)| {
+                    let v = &d.variables[*vr as usize];
+                    format!(
+                        "<tr><td><code>{}</code></td><td>{}</td><td>{}</td></tr>\n",
+                        escape(&v.name),
+                        escape(&start_text(v, v.start)),
+                        escape(&start_text(v, Some(*base))),
+                    )
+                })
+                .collect();
+            format!(
+                "<h2>Variant of {base}</h2>\n{doc}\n<table><tr><th>variable</th><th>start here</th><th>start in {base}</th></tr>\n{presets}</table>\n",
+                base = escape(of.base),
+                doc = of.documentation,
+            )
+        }
+    };
     let categories: String = d
         .log_categories()
         .iter()
@@ -189,7 +243,7 @@ fn documentation(d: &Description) -> String {
 <h1>{name}</h1>
 <p>{description}</p>
 <p>FMI 2.0 co-simulation, platform linux64, GUID <code>{guid}</code>. Default experiment: {start} s to {stop} s, communication step {step} s.</p>
-<h2>Model</h2>
+{variant}<h2>Model</h2>
 {doc}
 <h2>Variables</h2>
 <table><tr><th>vr</th><th>name</th><th>causality</th><th>variability</th><th>type</th><th>unit</th><th>start</th><th>min</th><th>max</th><th>description</th></tr>

@@ -311,7 +311,10 @@ fn instantiate(
         Ok(None) => fail!("fmuGUID is NULL"),
         Err(e) => fail!("{e}"),
     };
-    let models = crate::models::all();
+    let models = match crate::models::all() {
+        Ok(m) => m,
+        Err(e) => fail!("this binary's model table is broken: {e}"),
+    };
     let Some(entry) = models.iter().find(|m| m.guid == guid) else {
         let known: Vec<String> = models
             .iter()
@@ -345,7 +348,7 @@ fn instantiate(
         None => {}
     }
     Ok(Handle {
-        component: (entry.instantiate)(entry.guid.clone(), logger),
+        component: entry.instantiate(logger),
     })
 }
 

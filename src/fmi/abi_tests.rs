@@ -56,9 +56,14 @@ fn callbacks() -> fmi2CallbackFunctions {
 }
 
 fn guid() -> CString {
+    guid_of("ImpedanceDevice")
+}
+
+fn guid_of(model_identifier: &str) -> CString {
     let m = crate::models::all()
+        .unwrap()
         .into_iter()
-        .find(|m| m.description.info.model_identifier == "ImpedanceDevice")
+        .find(|m| m.description.info.model_identifier == model_identifier)
         .unwrap();
     CString::new(m.guid).unwrap()
 }
@@ -75,9 +80,14 @@ const ERROR: fmi2Status = Status::Error as fmi2Status;
 
 impl Fmu {
     fn new(name: &str) -> Fmu {
+        Fmu::of(name, "ImpedanceDevice")
+    }
+
+    /// An instance of the model or variant `model_identifier`, by its GUID.
+    fn of(name: &str, model_identifier: &str) -> Fmu {
         let callbacks = Box::new(callbacks());
         let n = CString::new(name).unwrap();
-        let g = guid();
+        let g = guid_of(model_identifier);
         // SAFETY: valid NUL-terminated strings and a callback table that outlives the instance.
         let c = unsafe {
             fmi2Instantiate(
@@ -128,6 +138,11 @@ impl Fmu {
     }
     fn set_integer(&self, vr: u32, v: i32) -> fmi2Status {
         unsafe { fmi2SetInteger(self.c, &vr, 1, &v) }
+    }
+    fn get_integers(&self, vrs: &[u32]) -> (fmi2Status, Vec<i32>) {
+        let mut out = vec![0; vrs.len()];
+        let s = unsafe { fmi2GetInteger(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
+        (s, out)
     }
     fn get_reals(&self, vrs: &[u32]) -> (fmi2Status, Vec<f64>) {
         let mut out = vec![0.0; vrs.len()];
@@ -510,4 +525,79 @@ fn instances_on_threads_stay_independent() {
         handles.into_iter().map(|h| h.join().unwrap()).collect()
     });
     assert_eq!(got, expected);
+}
+
+#[test]
+fn a_variant_is_instantiated_by_its_guid_and_behaves_as_its_base_model_so_set() {
+    let entries = crate::models::all().unwrap();
+    let table = |id: &str| {
+        entries
+            .iter()
+            .find(|m| m.description.info.model_identifier == id)
+            .unwrap()
+            .description
+            .variables
+            .clone()
+    };
+    let vars = table("RotorBladeArticulatedDevice");
+    assert_eq!(vars.len(), table("RotorBlade").len());
+    let vr_of = |name: &str| vars.iter().position(|v| v.name == name).unwrap() as u32;
+    // (variable, the variant's item = 2 in each of these enumerations)
+    let enums = [
+        "hub.type",
+        "device.pitch_link",
+        "rotor.speed_mode",
+        "initial.state",
+    ]
+    .map(vr_of);
+    let variant = Fmu::of("variant", "RotorBladeArticulatedDevice");
+    let base = Fmu::of("variant-base", "RotorBlade");
+    // 100 rad/s, 0.05 rad collective held by a support spring under the swashplate (without
+    // it, the default, the swashplate floats and the root pitch stays 0).
+    let reals = [
+        (vr_of("rotor.omega_input"), 100.0),
+        (vr_of("control.collective"), 0.05),
+        (vr_of("device.support_stiffness"), 2.75e5),
+    ];
+    let set_reals = |f: &Fmu| {
+        for (r, v) in reals {
+            assert_eq!(f.set_real(r, v), OK, "{:?}", f.log());
+        }
+    };
+    // Values can be read from initialization mode on.
+    for f in [&variant, &base] {
+        set_reals(f);
+        assert_eq!((f.setup(), f.enter()), (OK, OK), "{:?}", f.log());
+    }
+    let got = variant.get_integers(&enums);
+    assert_eq!(got, (OK, vec![2, 2, 2, 2]), "{:?}", variant.log());
+    assert_eq!(base.get_integers(&enums), (OK, vec![1, 1, 1, 1]));
+    // The variant's presets survive fmi2Reset.
+    assert_eq!(unsafe { fmi2Reset(variant.c) }, OK);
+    set_reals(&variant);
+    assert_eq!((variant.setup(), variant.enter()), (OK, OK));
+    assert_eq!(variant.get_integers(&enums), (OK, vec![2, 2, 2, 2]));
+    for &e in &enums {
+        assert_eq!(base.set_integer(e, 2), OK, "{:?}", base.log());
+    }
+    let outputs: Vec<u32> = ["root.pitch", "tip.flap", "tip.lag", "pitch_link.force"]
+        .map(vr_of)
+        .to_vec();
+    let mut runs = Vec::new();
+    for f in [&variant, &base] {
+        assert_eq!(f.exit(), OK, "{:?}", f.log());
+        let h = 1e-3;
+        let run: Vec<Vec<f64>> = (0..3)
+            .map(|i| {
+                assert_eq!(f.step(i as f64 * h, h), OK, "{:?}", f.log());
+                f.get_reals(&outputs).1
+            })
+            .collect();
+        runs.push(run);
+    }
+    assert!(runs[0][2][0] > 0.04, "root.pitch: {:?}", runs[0]);
+    assert_eq!(
+        runs[0], runs[1],
+        "the variant differs from RotorBlade so set"
+    );
 }

@@ -11,12 +11,16 @@ use super::logging::GENERIC_CATEGORIES;
 use super::model::{Model, ModelInfo};
 pub use super::variables::number;
 use super::variables::{EnumType, Kind, Value, VarType, Variable, units};
+use super::variant::VariantOf;
 
-/// Everything the description says, for one model.
+/// Everything the description says, for one model or one variant of it.
 #[derive(Clone, Debug)]
 pub struct Description {
     pub info: ModelInfo,
     pub variables: Vec<Variable>,
+    /// For a variant ([`Description::variant`]): its base model and the start values it
+    /// changed, for the documentation. Not written into the XML (the start values are).
+    pub variant: Option<VariantOf>,
 }
 
 impl Description {
@@ -24,6 +28,7 @@ impl Description {
         Description {
             info: M::info(),
             variables: M::variables(),
+            variant: None,
         }
     }
 

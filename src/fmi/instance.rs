@@ -89,8 +89,9 @@ pub struct Instance<M: Model> {
 }
 
 impl<M: Model> Instance<M> {
-    pub fn new(guid: String, logger: Logger) -> Self {
-        let vars = M::variables();
+    /// A new instance whose values start from `vars`: [`Model::variables`], or a variant's
+    /// table (the same variables with other start values, see [`super::variant`]).
+    pub fn new(guid: String, vars: Vec<Variable>, logger: Logger) -> Self {
         let values = Values::from_table(&vars);
         let start_time = M::info().default_experiment.start_time;
         Instance {
@@ -381,7 +382,8 @@ impl<M: Model> Component for Instance<M> {
 
     fn reset(&mut self) -> Outcome {
         let logger = std::mem::replace(&mut self.logger, Logger::silent());
-        *self = Instance::new(std::mem::take(&mut self.guid), logger);
+        let vars = std::mem::take(&mut self.vars);
+        *self = Instance::new(std::mem::take(&mut self.guid), vars, logger);
         Ok(())
     }
 

@@ -5,6 +5,8 @@
 //! - [`state_machine`]: which call is legal in which state, as a const table;
 //! - [`instance`]: lifecycle, values, stepping and FMU state for any model;
 //! - [`description`]: modelDescription.xml and the GUID, from the table;
+//! - [`variant`]: a model's description with other start values (for importers that cannot
+//!   set some variables);
 //! - [`serialization`]: the versioned, checksummed FMU state format;
 //! - [`logging`]: messages by category through the importer's callback;
 //! - [`uri`]: `fmuResourceLocation` as a `file:` URI.
@@ -18,6 +20,7 @@ pub mod serialization;
 pub mod state_machine;
 pub mod uri;
 pub mod variables;
+pub mod variant;
 
 /// fmi2Status.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]

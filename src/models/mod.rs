@@ -1,35 +1,176 @@
 //! The FMUs this library exports. One binary holds every model; `fmi2Instantiate` picks the
 //! model whose GUID (a hash of its description) the importer passes.
+//!
+//! An entry is a model, or a variant of one ([`Variant`]): the same model with other start
+//! values in its description, for importers that cannot set those variables (OSP libcosim
+//! cannot set Enumerations).
 
 use crate::fmi::description::Description;
 use crate::fmi::instance::{Component, Instance};
 use crate::fmi::logging::Logger;
 use crate::fmi::model::Model;
+use crate::fmi::variables::Variable;
+use crate::fmi::variant::Start::Item;
+use crate::fmi::variant::Variant;
 
 pub mod impedance_device;
 pub mod rotor_blade;
 
-/// One exported model.
+/// One exported model or variant.
 pub struct Entry {
     pub description: Description,
     pub guid: String,
-    pub instantiate: fn(String, Logger) -> Box<dyn Component>,
+    /// Makes an instance of the model starting from a variable table (the description's).
+    make: fn(String, Vec<Variable>, Logger) -> Box<dyn Component>,
+}
+
+impl Entry {
+    /// A new instance, its values starting from this entry's description.
+    pub fn instantiate(&self, logger: Logger) -> Box<dyn Component> {
+        (self.make)(
+            self.guid.clone(),
+            self.description.variables.clone(),
+            logger,
+        )
+    }
 }
 
 fn entry<M: Model>() -> Entry {
-    let description = Description::of::<M>();
+    with_description::<M>(Description::of::<M>())
+}
+
+/// `variant` of model `M`; an error names the variant and the variable whose start is wrong.
+fn variant<M: Model>(variant: &Variant) -> Result<Entry, String> {
+    Ok(with_description::<M>(
+        Description::of::<M>().variant(variant)?,
+    ))
+}
+
+fn with_description<M: Model>(description: Description) -> Entry {
     let guid = description.guid();
     Entry {
         description,
         guid,
-        instantiate: |guid, logger| Box::new(Instance::<M>::new(guid, logger)),
+        make: |guid, vars, logger| Box::new(Instance::<M>::new(guid, vars, logger)),
     }
 }
 
-/// Every model of this binary.
-pub fn all() -> Vec<Entry> {
-    vec![
+/// RotorBlade on the articulated hub with the device as pitch link: the configuration of the
+/// seed's device studies, preset for importers that leave every Enumeration at its start.
+pub const ROTOR_BLADE_ARTICULATED_DEVICE: Variant = Variant {
+    model_identifier: "RotorBladeArticulatedDevice",
+    model_name: "RotorBladeArticulatedDevice",
+    description: "RotorBlade preset to the articulated hub with the impedance control device in place of the pitch link, rotor speed from the inputs and a steady start (for importers such as OSP libcosim that cannot set Enumerations)",
+    documentation: r#"
+<p>This is <code>RotorBlade</code>, the same model and binary, with other start values for the
+Enumeration parameters listed below: the articulated hub, the impedance control device in place of
+the pitch link, the rotor speed from the inputs <code>rotor.omega_input</code> and
+<code>rotor.omega_dot_input</code>, and a start from the static equilibrium at that speed.</p>
+<p>Why: OSP libcosim (libcosimpy 0.0.6) drops every FMI 2.0 Enumeration variable when it reads a
+model description, so through it an Enumeration parameter always keeps the FMU's start value. Loading
+this FMU gives the configuration that <code>RotorBlade.fmu</code> gives with these values set by the
+importer; every other variable, and the behaviour, are RotorBlade's. Importers that can set
+Enumerations (fmpy, OMSimulator, ...) may still change them here.</p>
+<p>Set the rotor speed <code>rotor.omega_input</code> (0 by default) and, for the blade to hold a
+collective, the servos' support spring <code>device.support_stiffness</code> (0 by default: the
+seed's floating swashplate); both are Reals, which libcosim sets.</p>
+"#,
+    starts: &[
+        ("hub.type", Item("articulated")),
+        ("device.pitch_link", Item("device")),
+        ("rotor.speed_mode", Item("input")),
+        ("initial.state", Item("steady")),
+    ],
+};
+
+/// Every model and variant of this binary. An error is a mistake in a variant's start values
+/// (the packaging tool and a test report it).
+pub fn all() -> Result<Vec<Entry>, String> {
+    Ok(vec![
         entry::<impedance_device::ImpedanceDevice>(),
         entry::<rotor_blade::RotorBlade>(),
-    ]
+        variant::<rotor_blade::RotorBlade>(&ROTOR_BLADE_ARTICULATED_DEVICE)?,
+    ])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmi::variables::Value;
+    use crate::fmi::variant::VariantOf;
+    use rotor_blade::RotorBlade;
+
+    fn by_id(entries: &[Entry], id: &str) -> usize {
+        entries
+            .iter()
+            .position(|e| e.description.info.model_identifier == id)
+            .unwrap_or_else(|| panic!("{id} is not exported"))
+    }
+
+    #[test]
+    fn identifiers_and_guids_are_distinct() {
+        let entries = all().unwrap();
+        for (i, a) in entries.iter().enumerate() {
+            for b in &entries[i + 1..] {
+                let (ia, ib) = (
+                    a.description.info.model_identifier,
+                    b.description.info.model_identifier,
+                );
+                assert_ne!(ia, ib, "two entries would write {ia}.fmu");
+                assert_ne!(a.guid, b.guid, "{ia} and {ib} share a GUID");
+            }
+        }
+    }
+
+    #[test]
+    fn the_variant_starts_from_its_presets() {
+        let entries = all().unwrap();
+        let variant = &entries[by_id(&entries, "RotorBladeArticulatedDevice")];
+        let base = &entries[by_id(&entries, "RotorBlade")];
+        let vars = &variant.description.variables;
+        let instance =
+            Instance::<RotorBlade>::new(variant.guid.clone(), vars.clone(), Logger::silent());
+        let values = instance.values();
+        let mut preset = Vec::new();
+        for (name, item) in [
+            ("hub.type", "articulated"),
+            ("device.pitch_link", "device"),
+            ("rotor.speed_mode", "input"),
+            ("initial.state", "steady"),
+        ] {
+            let vr = vars.iter().position(|v| v.name == name).unwrap();
+            let crate::fmi::variables::VarType::Enumeration(e) = &vars[vr].ty else {
+                panic!("{name} is an Enumeration");
+            };
+            let value = e.value_of(item).unwrap();
+            assert_eq!(values.get(vr as u32), Value::Integer(value), "{name}");
+            assert_ne!(
+                base.description.variables[vr].start,
+                Some(Value::Integer(value)),
+                "{name}: the base model already starts there"
+            );
+            preset.push(vr as u32);
+        }
+        // Every other start value is the base model's.
+        for (vr, (v, b)) in vars.iter().zip(&base.description.variables).enumerate() {
+            if !preset.contains(&(vr as u32)) {
+                assert_eq!(v, b, "{}", v.name);
+            }
+        }
+        let Some(VariantOf {
+            base: of, presets, ..
+        }) = &variant.description.variant
+        else {
+            panic!("the variant records its base");
+        };
+        assert_eq!(*of, "RotorBlade");
+        assert_eq!(presets.iter().map(|p| p.0).collect::<Vec<_>>(), preset);
+        // The base starts from its own table.
+        let b = Instance::<RotorBlade>::new(
+            base.guid.clone(),
+            base.description.variables.clone(),
+            Logger::silent(),
+        );
+        assert_eq!(b.values().get(preset[0]), Value::Integer(1));
+    }
 }
