@@ -601,3 +601,47 @@ fn a_variant_is_instantiated_by_its_guid_and_behaves_as_its_base_model_so_set() 
         "the variant differs from RotorBlade so set"
     );
 }
+
+/// libcosim's order: parameters set while instantiated, a get in initialization mode (which
+/// builds the model early), then the inputs' initial values. The steady start must be the one at
+/// those inputs, as when everything is set before the model is built.
+#[test]
+fn inputs_set_in_initialization_mode_after_a_get_are_used_for_the_start() {
+    let entries = crate::models::all().unwrap();
+    let vars = &entries
+        .iter()
+        .find(|m| m.description.info.model_identifier == "RotorBladeArticulatedDevice")
+        .unwrap()
+        .description
+        .variables;
+    let vr_of = |name: &str| vars.iter().position(|v| v.name == name).unwrap() as u32;
+    let parameter = (vr_of("device.support_stiffness"), 2.75e5);
+    let inputs = [
+        (vr_of("rotor.omega_input"), 100.0),
+        (vr_of("control.collective"), 0.05),
+    ];
+    let outputs = ["rotor.omega", "root.pitch", "swashplate.position"].map(vr_of);
+    let plain = Fmu::of("inputs-plain", "RotorBladeArticulatedDevice");
+    for (r, v) in inputs.iter().chain([&parameter]) {
+        assert_eq!(plain.set_real(*r, *v), OK);
+    }
+    plain.initialize();
+    let late = Fmu::of("inputs-late", "RotorBladeArticulatedDevice");
+    assert_eq!(late.set_real(parameter.0, parameter.1), OK);
+    assert_eq!((late.setup(), late.enter()), (OK, OK));
+    assert_eq!(
+        late.get_reals(&outputs).1[0],
+        0.0,
+        "rotor.omega before the inputs"
+    );
+    for (r, v) in inputs {
+        assert_eq!(late.set_real(r, v), OK);
+    }
+    assert_eq!(late.exit(), OK, "{:?}", late.log());
+    for f in [&plain, &late] {
+        assert_eq!(f.step(0.0, 1e-3), OK, "{:?}", f.log());
+    }
+    let (a, b) = (plain.get_reals(&outputs).1, late.get_reals(&outputs).1);
+    assert_eq!(a[0], 100.0);
+    assert_eq!(a, b, "the late inputs did not reach the start");
+}

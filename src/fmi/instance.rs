@@ -82,7 +82,8 @@ pub struct Instance<M: Model> {
     stop_time: Option<f64>,
     values: Values,
     /// Built when parameters are final (exit of initialization), or earlier on demand to
-    /// compute initial outputs; dropped when a parameter changes during initialization.
+    /// compute initial outputs; dropped when a parameter or an input changes before the exit
+    /// of initialization.
     model: Option<M>,
     /// Outputs must be recomputed before the next get (an input changed or a step was taken).
     outputs_stale: bool,
@@ -204,16 +205,19 @@ impl<M: Model> Instance<M> {
             }
             var.check(*value).map_err(Refusal::error)?;
         }
-        let mut parameter_changed = false;
+        let mut changed = false;
         for (vr, value) in vrs.iter().zip(values) {
             if self.values.get(*vr) != *value {
-                parameter_changed |= self.vars[*vr as usize].kind != Kind::Input;
+                changed = true;
                 self.values.set(*vr, *value);
             }
         }
         self.outputs_stale = true;
         if phase == SetPhase::BeforeInit {
-            if parameter_changed {
+            // Model::new reads the inputs too (a steady start is the equilibrium at the start's
+            // rotor speed and controls): a model built early for a get is stale after either.
+            // libcosim sets inputs' initial values in initialization mode after a get.
+            if changed {
                 self.model = None;
             }
         } else if let Some(model) = &mut self.model {
