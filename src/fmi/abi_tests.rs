@@ -572,7 +572,7 @@ fn a_variant_is_instantiated_by_its_guid_and_behaves_as_its_base_model_so_set() 
     let got = variant.get_integers(&enums);
     assert_eq!(got, (OK, vec![2, 2, 2, 2]), "{:?}", variant.log());
     assert_eq!(base.get_integers(&enums), (OK, vec![1, 1, 1, 1]));
-    // The variant's presets survive fmi2Reset.
+    // The variant's presets survive fmi2Reset. SAFETY: live instance.
     assert_eq!(unsafe { fmi2Reset(variant.c) }, OK);
     set_reals(&variant);
     assert_eq!((variant.setup(), variant.enter()), (OK, OK));
