@@ -82,15 +82,17 @@ pub struct Instance<M: Model> {
     stop_time: Option<f64>,
     values: Values,
     /// Built when parameters are final (exit of initialization), or earlier on demand to
-    /// compute initial outputs; dropped when a parameter changes during initialization.
+    /// compute initial outputs; dropped when a parameter or an input changes before the exit
+    /// of initialization.
     model: Option<M>,
     /// Outputs must be recomputed before the next get (an input changed or a step was taken).
     outputs_stale: bool,
 }
 
 impl<M: Model> Instance<M> {
-    pub fn new(guid: String, logger: Logger) -> Self {
-        let vars = M::variables();
+    /// A new instance whose values start from `vars`: [`Model::variables`], or a variant's
+    /// table (the same variables with other start values, see [`super::variant`]).
+    pub fn new(guid: String, vars: Vec<Variable>, logger: Logger) -> Self {
         let values = Values::from_table(&vars);
         let start_time = M::info().default_experiment.start_time;
         Instance {
@@ -212,8 +214,10 @@ impl<M: Model> Instance<M> {
         }
         self.outputs_stale = true;
         if phase == SetPhase::BeforeInit {
-            // The start is built from the parameters and the inputs at the start time (e.g. a
-            // steady start against an external swashplate's height): either changes it.
+            // Model::new reads the inputs too (a steady start is the equilibrium at the start's
+            // rotor speed, controls and an external swashplate's height): a model built early
+            // for a get is stale after either. libcosim sets inputs in initialization mode after
+            // a get.
             if changed {
                 self.model = None;
             }
@@ -383,7 +387,8 @@ impl<M: Model> Component for Instance<M> {
 
     fn reset(&mut self) -> Outcome {
         let logger = std::mem::replace(&mut self.logger, Logger::silent());
-        *self = Instance::new(std::mem::take(&mut self.guid), logger);
+        let vars = std::mem::take(&mut self.vars);
+        *self = Instance::new(std::mem::take(&mut self.guid), vars, logger);
         Ok(())
     }
 
