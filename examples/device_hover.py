@@ -39,15 +39,11 @@ import tempfile
 import time
 from pathlib import Path
 
-import matplotlib
+import numpy as np
+from fmpy import extract
+from fmpy.fmi2 import FMU2Slave
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from fmpy import extract  # noqa: E402
-from fmpy.fmi2 import FMU2Slave  # noqa: E402
-
-from fmu_case import Model, load_model, parse_sets, set_start_values  # noqa: E402
+from fmu_case import Model, load_model, parse_sets, set_start_values
 
 ROOT = Path(__file__).resolve().parents[1]
 OMEGA = 206.0  # rad/s, the seed's
@@ -147,6 +143,12 @@ def metrics(s: dict, servo: np.ndarray, mode: str, settle: float, harmonic: int)
 
 
 def figure(path: Path, runs: dict, rows: list[dict], caption: str, zoom: float) -> None:
+    # matplotlib here, not at the top: the sweep's Dask workers import this module's case helpers without it.
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
     fig = plt.figure(figsize=(15, 9))
     grid = fig.add_gridspec(3, 2, width_ratios=[1.6, 1.0])
     colors = dict(zip(MODES, ["k", "tab:blue", "tab:orange", "tab:green"]))
