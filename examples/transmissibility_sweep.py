@@ -98,11 +98,18 @@ import numpy as np
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
+import device_hover
+from fmu_case import Model, set_start_values
+
 ROOT = Path(__file__).resolve().parents[1]
 DEFAULT_FMU = ROOT / "dist" / "ImpedanceDevice.fmu"
-MODES = ("unlocked", "locked", "switched")
-COLORS = {"unlocked": "tab:blue", "locked": "tab:orange", "switched": "tab:green"}
+DEFAULT_BLADE_FMU = ROOT / "dist" / "RotorBlade.fmu"
+MODES = ("unlocked", "locked", "switched")  # the device's
+BLADE_MODES = ("rigid",) + MODES  # the blade's: its rigid pitch link as the baseline, then the device in its place
+COLORS = {"rigid": "black", "unlocked": "tab:blue", "locked": "tab:orange", "switched": "tab:green"}
 NOMINAL_ROTOR_SPEED = 206.0  # rad/s, the seed rotor's
+# The modules a remote cluster's workers import besides this one (Client.upload_file, in this order).
+HELPER_MODULES = (Path(__file__).with_name("fmu_case.py"), Path(__file__).with_name("device_hover.py"))
 
 # The default grid: the seed rotor's speed range around 206 rad/s, its 2-6/rev band, every mode, and friction
 # capacities around the FMU's default of 200 N.
@@ -110,6 +117,12 @@ DEFAULT_SPEEDS = "150:220:5,206"
 DEFAULT_HARMONICS = "2:6"
 DEFAULT_CAPACITIES = "50,100,200,400"
 QUICK = {"speeds": "180,206", "harmonics": "2,4", "capacities": "100,400"}
+# The blade's: capacities around device_hover's 2 N (its horn tip moves some 10-100 um, and from 2.5 N the locked
+# contact stops slipping), an N/rev flap load of device_hover's 2000 N/m (x/R)^2.
+BLADE_GRID = {"speeds": "170:220:10,206", "harmonics": "2:6", "capacities": "1,2,4"}
+BLADE_QUICK = {"speeds": "206", "harmonics": "3,4", "capacities": "2"}
+DEFAULT_BLADE_AMPLITUDE = 2000.0  # N/m at the tip, aero.hh_amplitude
+DEFAULT_BLADE_SETTLE_TOLERANCE = 1e-3  # the lag mode's start transient left, relative to its start
 
 DEFAULT_PERIODS = 20
 DEFAULT_SETTLE_TOLERANCE = 1e-5  # start transient left in the window, relative to the pitch-horn amplitude
@@ -143,15 +156,36 @@ DEVICE_OUTPUTS = (
     "device.friction_dissipated_energy",
 )
 
-# The CSV's columns, in order: the case, then what was measured.
+# Outputs of RotorBlade.fmu sampled in the window (looked up by name: value references change between builds).
+BLADE_OUTPUTS = (
+    "pitch_link.force",
+    "root.torque",
+    "pitch_horn.displacement",
+    "pitch_horn.velocity",
+    "swashplate.position",
+    "swashplate.velocity",
+    "actuator.velocity",
+    "device.friction_force",
+    "device.force_on_blade",
+    "device.dissipated_energy",
+    "device.friction_dissipated_energy",
+    "device.engaged",
+)
+BLADE_PARAMETERS = ("device.pitch_link", "device.mode", "device.friction_capacity", "device.min_dwell",
+                    "device.support_stiffness", "device.support_damping", "hub.pitch_horn_length", "rotor.speed_mode",
+                    "rotor.omega_input", "modes.rotor_speed", "aero.hh_amplitude", "aero.hh_harmonic",
+                    "mode[1].frequency", "mode[1].damping_ratio", "mode[1].kind", "solver.step")
+
+# The CSV's columns, in order: the case, then what was measured, then how. The case's amplitude column is the
+# backend's (a pitch-horn amplitude in m, or the blade's flap load in N/m).
 CASE_COLUMNS = [
     "rotor_speed_rad_s",
     "harmonic",
     "excitation_frequency_hz",
     "mode",
     "friction_capacity_n",
-    "excitation_amplitude_m",
 ]
+RUN_COLUMNS = ["settle_time_s", "periods", "samples_per_period", "solver_step_s", "run_time_s", "worker"]
 RESULT_COLUMNS = [
     "pitch_horn_amplitude_m",
     "swashplate_amplitude_m",
@@ -176,14 +210,30 @@ RESULT_COLUMNS = [
     "locked_linear_transmissibility",
     "unlocked_linear_force_transmissibility",
     "locked_linear_force_transmissibility",
-    "settle_time_s",
-    "periods",
-    "samples_per_period",
-    "solver_step_s",
-    "run_time_s",
-    "worker",
 ]
-COLUMNS = CASE_COLUMNS + RESULT_COLUMNS
+COLUMNS = CASE_COLUMNS + ["excitation_amplitude_m"] + RESULT_COLUMNS + RUN_COLUMNS
+BLADE_RESULT_COLUMNS = [
+    "servo_load_amplitude_n",
+    "root_torque_amplitude_nm",
+    "root_pitching_load_n",
+    "servo_load_ratio",
+    "swashplate_amplitude_m",
+    "pitch_horn_amplitude_m",
+    "motion_ratio",
+    "servo_load_fit_residual",
+    "steady_state_drift",
+    "steady_state",
+    "engagements",
+    "engagements_per_cycle",
+    "engaged_fraction",
+    "stuck_fraction",
+    "friction_energy_per_rev_j",
+    "dissipated_energy_per_rev_j",
+    "lag_mode_frequency_hz",
+    "lag_mode_damping_ratio",
+    "revolutions",
+]
+BLADE_COLUMNS = CASE_COLUMNS + ["hh_amplitude_n_per_m"] + BLADE_RESULT_COLUMNS + RUN_COLUMNS
 
 
 # --------------------------------------------------------------------------------------------------
@@ -193,7 +243,7 @@ COLUMNS = CASE_COLUMNS + RESULT_COLUMNS
 @dataclass(frozen=True)
 class FmuSource:
     """Where a case's FMU comes from: its path on the client and the SHA-256 of its bytes (its identity on
-    the workers, which get the bytes from DeviceFmuPlugin rather than from the path).
+    the workers, which get the bytes from FmuPlugin rather than from the path).
 
     Outside a Dask worker the FMU is extracted from `path` once per FmuSource object and kept in it (`_local`,
     never pickled): no module-level state, which cloudpickle would copy into every task of a script's run."""
@@ -230,10 +280,11 @@ class Case:
     harmonic: int
     mode: str
     friction_capacity_n: float
-    excitation_amplitude_m: float
+    excitation_amplitude: float  # the backend's: pitch-horn amplitude (m) or the blade's flap load (N/m)
     fmu: FmuSource
     periods: int = DEFAULT_PERIODS
     settle_tolerance: float = DEFAULT_SETTLE_TOLERANCE
+    backend: str = "device"
 
     @property
     def excitation_frequency_hz(self) -> float:
@@ -246,7 +297,7 @@ class Case:
             "excitation_frequency_hz": self.excitation_frequency_hz,
             "mode": self.mode,
             "friction_capacity_n": self.friction_capacity_n,
-            "excitation_amplitude_m": self.excitation_amplitude_m,
+            BACKENDS[self.backend].amplitude_column: self.excitation_amplitude,
         }
 
     def label(self) -> str:
@@ -256,11 +307,12 @@ class Case:
 
 def build_cases(speeds: Sequence[float], harmonics: Sequence[int], modes: Sequence[str],
                 capacities: Sequence[float], amplitude: float, fmu: FmuSource, periods: int = DEFAULT_PERIODS,
-                settle_tolerance: float = DEFAULT_SETTLE_TOLERANCE) -> list[Case]:
-    """The full grid, mode-major. The unlocked device never engages, so its capacity does not matter; its cases
-    are still run at every capacity so that each (mode, capacity) slice of the table is complete."""
+                settle_tolerance: float = DEFAULT_SETTLE_TOLERANCE, backend: str = "device") -> list[Case]:
+    """The full grid, mode-major. The unlocked device never engages and the rigid link has no contact, so their
+    capacity does not matter; their cases are still run at every capacity so that each (mode, capacity) slice of
+    the table is complete."""
     return [
-        Case(float(s), int(n), m, float(c), float(amplitude), fmu, periods, settle_tolerance)
+        Case(float(s), int(n), m, float(c), float(amplitude), fmu, periods, settle_tolerance, backend)
         for m, c, s, n in product(modes, capacities, speeds, harmonics)
     ]
 
@@ -373,12 +425,43 @@ def steady_state_metrics(window: Window, omega: float, p: dict) -> dict:
     if w.amplitude <= 0:
         raise ValueError("the pitch-horn motion has no component at the excitation frequency")
 
-    half = (window.periods // 2) * window.samples_per_period
-    n_fit = len(t)
-    first = harmonic_fit(t[:half], window.swashplate[:half], omega)
-    last = harmonic_fit(t[n_fit - half:], window.swashplate[n_fit - half:n_fit], omega)
-    drift = abs(last.amplitude - first.amplitude) / max(xc.amplitude, 1e-300)
+    unlocked_x, unlocked_f = linear_transfer("unlocked", p, omega)
+    locked_x, locked_f = linear_transfer("locked", p, omega)
+    return {
+        "pitch_horn_amplitude_m": w.amplitude,
+        "swashplate_amplitude_m": xc.amplitude,
+        "transmissibility": xc.amplitude / w.amplitude,
+        "phase_deg": math.degrees(np.angle(xc.phasor / w.phasor)),
+        "swashplate_force_amplitude_n": fs.amplitude,
+        "force_transmissibility": fs.amplitude / (k1 * w.amplitude),
+        "swashplate_net_force_amplitude_n": net.amplitude,
+        "blade_force_amplitude_n": fb.amplitude,
+        "motion_fit_residual": xc.residual,
+        "force_fit_residual": fs.residual,
+        "swashplate_peak_ratio": float(np.max(np.abs(window.swashplate[fit] - xc.mean))) / w.amplitude,
+        "steady_state_drift": half_drift(window, window.swashplate, omega, xc),
+        **contact_metrics(window, window.periods, "cycle"),
+        "unlocked_linear_transmissibility": abs(unlocked_x),
+        "locked_linear_transmissibility": abs(locked_x),
+        "unlocked_linear_force_transmissibility": abs(unlocked_f) / k1,
+        "locked_linear_force_transmissibility": abs(locked_f) / k1,
+    }
 
+
+def half_drift(window: Window, y: np.ndarray, omega: float, whole: HarmonicFit) -> float:
+    """|A_2 - A_1| / A: the fundamental of y fitted over the first and over the last half of the window
+    (periods // 2 periods each) against the whole window's A; ~0 once the response has settled."""
+    half = (window.periods // 2) * window.samples_per_period
+    n_fit = len(window.time) - 1
+    t = window.time
+    first = harmonic_fit(t[:half], y[:half], omega)
+    last = harmonic_fit(t[n_fit - half:n_fit], y[n_fit - half:n_fit], omega)
+    return abs(last.amplitude - first.amplitude) / max(whole.amplitude, 1e-300)
+
+
+def contact_metrics(window: Window, cycles: int, per: str) -> dict:
+    """The friction contact over a window: its steady state, engagements and energies, the counts and energies
+    per cycle of the CSV (`per`: "cycle", an excitation period, or "rev", a revolution; `cycles` of them)."""
     engaged = window.engaged.astype(bool)
     inside = engaged[1:]  # the state over (t_0, t_end]
     engagements = int(np.count_nonzero(engaged[1:] & ~engaged[:-1]))
@@ -392,34 +475,43 @@ def steady_state_metrics(window: Window, omega: float, p: dict) -> dict:
         state = "locked" if stuck.all() else "slipping"
     else:
         state = "switching"
-
-    unlocked_x, unlocked_f = linear_transfer("unlocked", p, omega)
-    locked_x, locked_f = linear_transfer("locked", p, omega)
-    periods = window.periods
     return {
-        "pitch_horn_amplitude_m": w.amplitude,
-        "swashplate_amplitude_m": xc.amplitude,
-        "transmissibility": xc.amplitude / w.amplitude,
-        "phase_deg": math.degrees(np.angle(xc.phasor / w.phasor)),
-        "swashplate_force_amplitude_n": fs.amplitude,
-        "force_transmissibility": fs.amplitude / (k1 * w.amplitude),
-        "swashplate_net_force_amplitude_n": net.amplitude,
-        "blade_force_amplitude_n": fb.amplitude,
-        "motion_fit_residual": xc.residual,
-        "force_fit_residual": fs.residual,
-        "swashplate_peak_ratio": float(np.max(np.abs(window.swashplate[fit] - xc.mean))) / w.amplitude,
-        "steady_state_drift": drift,
         "steady_state": state,
         "engagements": engagements,
-        "engagements_per_cycle": engagements / periods,
+        "engagements_per_cycle": engagements / window.periods,
         "engaged_fraction": float(np.mean(inside)),
         "stuck_fraction": float(np.mean(stuck)),
-        "friction_energy_per_cycle_j": float(window.friction_energy[-1] - window.friction_energy[0]) / periods,
-        "dissipated_energy_per_cycle_j": float(window.dissipated_energy[-1] - window.dissipated_energy[0]) / periods,
-        "unlocked_linear_transmissibility": abs(unlocked_x),
-        "locked_linear_transmissibility": abs(locked_x),
-        "unlocked_linear_force_transmissibility": abs(unlocked_f) / k1,
-        "locked_linear_force_transmissibility": abs(locked_f) / k1,
+        f"friction_energy_per_{per}_j": float(window.friction_energy[-1] - window.friction_energy[0]) / cycles,
+        f"dissipated_energy_per_{per}_j": float(window.dissipated_energy[-1] - window.dissipated_energy[0]) / cycles,
+    }
+
+
+def blade_metrics(window: Window, servo_load: np.ndarray, root_torque: np.ndarray, omega: float, horn_arm: float,
+                  revolutions: int, mode: str) -> dict:
+    """What the blade backend's CSV reports about a window (see the module docstring): the N/rev amplitudes of
+    the servo load, the root torque, the swashplate and the pitch horn, their ratios, and the contact."""
+    fit = slice(0, len(window.time) - 1)
+    t = window.time[fit]
+    servo = harmonic_fit(t, servo_load[fit], omega)
+    torque = harmonic_fit(t, root_torque[fit], omega)
+    xc = harmonic_fit(t, window.swashplate[fit], omega)
+    w = harmonic_fit(t, window.pitch_horn[fit], omega)
+    root_load = torque.amplitude / horn_arm
+    contact = contact_metrics(window, revolutions, "rev")
+    if mode == "rigid":
+        contact["steady_state"] = "rigid"
+    return {
+        "servo_load_amplitude_n": servo.amplitude,
+        "root_torque_amplitude_nm": torque.amplitude,
+        "root_pitching_load_n": root_load,
+        "servo_load_ratio": servo.amplitude / root_load,
+        "swashplate_amplitude_m": xc.amplitude,
+        "pitch_horn_amplitude_m": w.amplitude,
+        # The rigid link holds the horn tip where the swashplate puts it: both stand still, no ratio.
+        "motion_ratio": math.nan if mode == "rigid" else xc.amplitude / w.amplitude,
+        "servo_load_fit_residual": servo.residual,
+        "steady_state_drift": half_drift(window, servo_load, omega, servo),
+        **contact,
     }
 
 
@@ -428,16 +520,19 @@ def steady_state_metrics(window: Window, omega: float, p: dict) -> dict:
 
 
 class LoadedFmu:
-    """An extracted FMU, its model description, value references and default parameters, shared by the
-    cases (threads) of one process. fmpy's FMU2Slave changes the process' working directory while it loads
-    the library, so instances are made and freed under a lock."""
+    """An extracted FMU and its model description by variable name (fmu_case.Model), shared by the cases
+    (threads) of one process. fmpy's FMU2Slave changes the process' working directory while it loads the
+    library, so instances are made and freed under a lock."""
 
     def __init__(self, fmu_file: Path, unzipdir: Path) -> None:
         self.unzipdir = unzipdir
-        self.md = read_model_description(str(fmu_file))
-        self.variables = {v.name: v for v in self.md.modelVariables}
+        self.model = Model(fmu_file)
+        self.md = self.model.md
+        self.variables = self.model.vars
         self.lock = threading.Lock()
-        self.defaults = {name: float(self.variables[name].start) for name in DEVICE_PARAMETERS}
+
+    def starts(self, names: Iterable[str]) -> dict:
+        return {name: float(self.variables[name].start) for name in names}
 
     @classmethod
     def from_bytes(cls, data: bytes, folder: Path) -> "LoadedFmu":
@@ -472,10 +567,10 @@ class LoadedFmu:
             slave.freeInstance()
 
 
-def fmu_defaults(path: str | os.PathLike) -> dict:
-    """The FMU's default (start) values of DEVICE_PARAMETERS, read from its model description."""
+def fmu_defaults(path: str | os.PathLike, names: Iterable[str] = DEVICE_PARAMETERS) -> dict:
+    """The FMU's default (start) values of `names` (default DEVICE_PARAMETERS), read from its model description."""
     variables = {v.name: v for v in read_model_description(str(path)).modelVariables}
-    return {name: float(variables[name].start) for name in DEVICE_PARAMETERS}
+    return {name: float(variables[name].start) for name in names}
 
 
 try:  # the plugin base class only matters on a cluster; the case runners work without dask
@@ -484,7 +579,7 @@ except ImportError:  # pragma: no cover
     _WorkerPluginBase = object
 
 
-class DeviceFmuPlugin(_WorkerPluginBase):
+class FmuPlugin(_WorkerPluginBase):
     """Ships the FMU's bytes to every worker (present and future) and extracts it there once, into the
     worker's local directory; removed with the worker."""
 
@@ -507,7 +602,7 @@ class DeviceFmuPlugin(_WorkerPluginBase):
 
 
 def loaded_fmu(source: FmuSource) -> LoadedFmu:
-    """The FMU extracted on this worker by DeviceFmuPlugin; outside a Dask worker (or on a worker without the
+    """The FMU extracted on this worker by FmuPlugin; outside a Dask worker (or on a worker without the
     plugin), extracted from source.path once per FmuSource object and removed when the process exits."""
     try:
         from distributed import get_worker
@@ -541,13 +636,120 @@ def _worker_name() -> str:
 # The backends: one case runner each
 
 
-def window_plan(case: Case, p: dict) -> tuple[int, float, float]:
-    """(samples per period, sample step = solver.step, start of the window) for a case."""
+@dataclass(frozen=True)
+class WindowPlan:
+    """How a case is sampled: samples_per_period samples a period of `step` (= solver.step), the window's first
+    sample at first_index * step (the settling before it), `periods` excitation periods in the window."""
+
+    samples_per_period: int
+    step: float
+    first_index: int
+    periods: int
+
+    @property
+    def samples(self) -> int:
+        return self.periods * self.samples_per_period + 1
+
+    @property
+    def settle_time_s(self) -> float:
+        return self.first_index * self.step
+
+    def times(self) -> np.ndarray:
+        return (self.first_index + np.arange(self.samples)) * self.step
+
+
+def samples_per_period(case: Case, min_dwell: float) -> int:
+    """n = max(64, period / min_dwell) samples an excitation period (at most 4096): no engagement or release
+    falls between two samples."""
     period = 1.0 / case.excitation_frequency_hz
-    dwell = p["device.min_dwell"] if p["device.min_dwell"] > 0 else period / MAX_SAMPLES_PER_PERIOD
-    n = min(max(MIN_SAMPLES_PER_PERIOD, math.ceil(period / dwell)), MAX_SAMPLES_PER_PERIOD)
-    settle_periods = math.ceil(settle_time(p, 2 * math.pi * case.excitation_frequency_hz, case.settle_tolerance) / period)
-    return n, period / n, settle_periods * period
+    dwell = min_dwell if min_dwell > 0 else period / MAX_SAMPLES_PER_PERIOD
+    return min(max(MIN_SAMPLES_PER_PERIOD, math.ceil(period / dwell)), MAX_SAMPLES_PER_PERIOD)
+
+
+def window_plan(case: Case, min_dwell: float, settle_s: float, periods_per_unit: int = 1) -> WindowPlan:
+    """The sampling of a case: the settling rounded up, and the window's periods, to whole units of
+    periods_per_unit excitation periods (1 for the device; N, a revolution, for the blade)."""
+    n = samples_per_period(case, min_dwell)
+    unit = periods_per_unit / case.excitation_frequency_hz
+    first_index = math.ceil(settle_s / unit) * periods_per_unit * n
+    periods = math.ceil(case.periods / periods_per_unit) * periods_per_unit
+    return WindowPlan(n, 1.0 / (case.excitation_frequency_hz * n), first_index, periods)
+
+
+def sample_window(fmu: LoadedFmu, start: dict, plan_at_init: Callable[[FMU2Slave], WindowPlan],
+                  outputs: Sequence[str], settle_in_one_step: bool) -> tuple[WindowPlan, dict]:
+    """One FMU2Slave: the start values set, plan_at_init(slave) called in initialization mode (where the
+    calculated parameters can be read), then the settling (in one communication step, or one step a sample),
+    then one step a sample through the window, reading `outputs` (Real or Boolean) after each. Returns the plan
+    and {name: samples}, with "time"."""
+    reals = [n for n in outputs if fmu.variables[n].type == "Real"]
+    flags = [n for n in outputs if fmu.variables[n].type == "Boolean"]
+    real_vrs, flag_vrs = [fmu.vr(n) for n in reals], [fmu.vr(n) for n in flags]
+    slave = fmu.instantiate(f"case_{os.getpid()}_{threading.get_ident()}")
+    try:
+        slave.setupExperiment(startTime=0.0)
+        set_start_values(slave, fmu.model, start)
+        slave.enterInitializationMode()
+        plan = plan_at_init(slave)
+        slave.exitInitializationMode()
+        values = np.empty((plan.samples, len(reals)))
+        states = np.empty((plan.samples, len(flags)), dtype=bool)
+        now = 0.0
+
+        def advance(index: int) -> None:
+            nonlocal now
+            t_next = index * plan.step
+            slave.doStep(currentCommunicationPoint=now, communicationStepSize=t_next - now)
+            now = t_next
+
+        for index in ([plan.first_index] if settle_in_one_step else range(1, plan.first_index + 1)):
+            if index:
+                advance(index)
+        for k in range(plan.samples):
+            if k:
+                advance(plan.first_index + k)
+            values[k] = slave.getReal(real_vrs)
+            if flag_vrs:
+                states[k] = slave.getBoolean(flag_vrs)
+        slave.terminate()
+    finally:
+        fmu.free(slave)
+    if not np.all(np.isfinite(values)):
+        raise FloatingPointError("the FMU returned non-finite outputs")
+    channel = {name: values[:, i] for i, name in enumerate(reals)}
+    channel.update({name: states[:, i] for i, name in enumerate(flags)})
+    channel["time"] = plan.times()
+    return plan, channel
+
+
+def device_window(channel: dict, plan: WindowPlan) -> Window:
+    """The Window of a sampled run, from the device's outputs (both FMUs name them alike)."""
+    return Window(
+        time=channel["time"],
+        pitch_horn=channel["pitch_horn.displacement"],
+        pitch_horn_velocity=channel["pitch_horn.velocity"],
+        swashplate=channel["swashplate.position"],
+        swashplate_velocity=channel["swashplate.velocity"],
+        actuator_velocity=channel["actuator.velocity"],
+        friction_force=channel["device.friction_force"],
+        blade_force=channel["device.force_on_blade"],
+        engaged=channel["device.engaged"],
+        dissipated_energy=channel["device.dissipated_energy"],
+        friction_energy=channel["device.friction_dissipated_energy"],
+        periods=plan.periods,
+        samples_per_period=plan.samples_per_period,
+    )
+
+
+def run_columns(plan: WindowPlan, started: float) -> dict:
+    return {
+        "settle_time_s": plan.settle_time_s,
+        "periods": plan.periods,
+        "samples_per_period": plan.samples_per_period,
+        "solver_step_s": plan.step,
+        "run_time_s": time.perf_counter() - started,
+        "worker": _worker_name(),
+    }
 
 
 def run_case_device(case: Case) -> dict:
@@ -557,75 +759,110 @@ def run_case_device(case: Case) -> dict:
     per sample through the window, reading the outputs after each."""
     started = time.perf_counter()
     fmu = loaded_fmu(case.fmu)
-    p = dict(fmu.defaults)
+    p = fmu.starts(DEVICE_PARAMETERS)
     p["device.friction_capacity"] = case.friction_capacity_n
-    p["excitation.amplitude"] = case.excitation_amplitude_m
+    p["excitation.amplitude"] = case.excitation_amplitude
     omega = 2 * math.pi * case.excitation_frequency_hz
-    n, step, window_start = window_plan(case, p)
-    samples = case.periods * n + 1
-    first_index = round(window_start / step)
-    p["solver.step"] = step
-
-    out_vrs = [fmu.vr(name) for name in DEVICE_OUTPUTS]
-    engaged_vr = [fmu.vr("device.engaged")]
-    values = np.empty((samples, len(DEVICE_OUTPUTS)))
-    engaged = np.empty(samples, dtype=bool)
-    slave = fmu.instantiate(f"case_{os.getpid()}_{threading.get_ident()}")
+    plan = window_plan(case, p["device.min_dwell"], settle_time(p, omega, case.settle_tolerance))
+    p["solver.step"] = plan.step
+    start = {
+        "device.mode": fmu.enum_value("device.mode", case.mode),
+        "excitation.mode": fmu.enum_value("excitation.mode", "harmonic"),
+        "device.friction_capacity": case.friction_capacity_n,
+        "excitation.amplitude": case.excitation_amplitude,
+        "excitation.frequency": case.excitation_frequency_hz,
+        "solver.step": plan.step,
+    }
     try:
-        slave.setupExperiment(startTime=0.0, stopTime=(first_index + samples - 1) * step)
-        slave.setInteger([fmu.vr("device.mode"), fmu.vr("excitation.mode")],
-                         [fmu.enum_value("device.mode", case.mode), fmu.enum_value("excitation.mode", "harmonic")])
-        slave.setReal([fmu.vr(name) for name in ("device.friction_capacity", "excitation.amplitude",
-                                                 "excitation.frequency", "solver.step")],
-                      [case.friction_capacity_n, case.excitation_amplitude_m, case.excitation_frequency_hz, step])
-        slave.enterInitializationMode()
-        slave.exitInitializationMode()
-        now = first_index * step
-        slave.doStep(currentCommunicationPoint=0.0, communicationStepSize=now)  # the settling, in one step
-        for k in range(samples):
-            if k:
-                t_next = (first_index + k) * step
-                slave.doStep(currentCommunicationPoint=now, communicationStepSize=t_next - now)
-                now = t_next
-            values[k] = slave.getReal(out_vrs)
-            engaged[k] = slave.getBoolean(engaged_vr)[0]
-        slave.terminate()
-    finally:
-        fmu.free(slave)
-
-    if not np.all(np.isfinite(values)):
-        raise FloatingPointError(f"{case.label()}: the FMU returned non-finite outputs")
-    channel = {name: values[:, i] for i, name in enumerate(DEVICE_OUTPUTS)}
-    window = Window(
-        time=(first_index + np.arange(samples)) * step,
-        pitch_horn=channel["pitch_horn.displacement"],
-        pitch_horn_velocity=channel["pitch_horn.velocity"],
-        swashplate=channel["swashplate.position"],
-        swashplate_velocity=channel["swashplate.velocity"],
-        actuator_velocity=channel["actuator.velocity"],
-        friction_force=channel["device.friction_force"],
-        blade_force=channel["device.force_on_blade"],
-        engaged=engaged,
-        dissipated_energy=channel["device.dissipated_energy"],
-        friction_energy=channel["device.friction_dissipated_energy"],
-        periods=case.periods,
-        samples_per_period=n,
-    )
+        plan, channel = sample_window(fmu, start, lambda slave: plan, DEVICE_OUTPUTS + ("device.engaged",), True)
+    except FloatingPointError as e:
+        raise FloatingPointError(f"{case.label()}: {e}") from None
     row = case.describe()
-    row.update(steady_state_metrics(window, omega, p))
-    row.update({
-        "settle_time_s": first_index * step,
-        "periods": case.periods,
-        "samples_per_period": n,
-        "solver_step_s": step,
-        "run_time_s": time.perf_counter() - started,
-        "worker": _worker_name(),
-    })
+    row.update(steady_state_metrics(device_window(channel, plan), omega, p))
+    row.update(run_columns(plan, started))
     return row
 
 
-# A later issue adds "blade": run_case_blade, with RotorBlade.fmu supplying the pitch-horn motion.
-BACKENDS: dict[str, Callable[[Case], dict]] = {"device": run_case_device}
+def lag_mode(slave: FMU2Slave, model: Model) -> tuple[float, float, float]:
+    """(frequency in Hz, damping ratio, decay rate sigma = zeta omega_n in 1/s) of the blade's least damped lag
+    mode among mode[k] at modes.rotor_speed, read from the calculated parameters of an initializing instance."""
+    lag = model.enum_items("mode[1].kind")["lag"]
+    found = []
+    k = 1
+    while f"mode[{k}].frequency" in model.vars:
+        if slave.getInteger([model.vr(f"mode[{k}].kind")])[0] == lag:
+            f, zeta = slave.getReal([model.vr(f"mode[{k}].frequency"), model.vr(f"mode[{k}].damping_ratio")])
+            omega_n = 2 * math.pi * f / math.sqrt(max(1.0 - zeta * zeta, 1e-300))
+            found.append((f, zeta, zeta * omega_n))
+        k += 1
+    if not found:
+        raise RuntimeError("the FMU reports no lag mode among mode[k].kind")
+    return min(found, key=lambda m: m[2])
+
+
+def run_case_blade(case: Case) -> dict:
+    """RotorBlade.fmu with the device in place of its pitch link (or the rigid link, mode "rigid") in
+    device_hover's hover case at the case's rotor speed, under its N/rev flap load: one CSV row.
+
+    The start values are device_hover.start_values' with the case's rotor speed (rotor.omega_input and
+    modes.rotor_speed), friction capacity and solver step; the settling is from the lag mode the FMU reports at
+    that speed, read during initialization. Every step is one sample step, the settling's too."""
+    started = time.perf_counter()
+    fmu = loaded_fmu(case.fmu)
+    omega_rotor = case.rotor_speed_rad_s
+    min_dwell = float(fmu.variables["device.min_dwell"].start)
+    n = samples_per_period(case, min_dwell)
+    start = device_hover.start_values(fmu.model, case.mode, case.harmonic, case.excitation_amplitude, {
+        "rotor.omega_input": omega_rotor, "modes.rotor_speed": omega_rotor,
+        "device.friction_capacity": case.friction_capacity_n,
+        "solver.step": 1.0 / (case.excitation_frequency_hz * n)})
+    lag: list[tuple[float, float, float]] = []
+
+    def plan_at_init(slave: FMU2Slave) -> WindowPlan:
+        lag.append(lag_mode(slave, fmu.model))
+        settle = MAX_SETTLE_TIME if lag[0][2] <= 0 else min(math.log(1 / case.settle_tolerance) / lag[0][2],
+                                                            MAX_SETTLE_TIME)
+        return window_plan(case, min_dwell, settle, case.harmonic)
+
+    try:
+        plan, channel = sample_window(fmu, start, plan_at_init, BLADE_OUTPUTS, False)
+    except FloatingPointError as e:
+        raise FloatingPointError(f"{case.label()}: {e}") from None
+    if not math.isclose(plan.step, start["solver.step"], rel_tol=1e-15):
+        raise AssertionError("the plan's step is not the solver step")  # the same rule, so never
+    servo = device_hover.servo_load(channel, start, fmu.model, case.mode)
+    horn_arm = start.get("hub.pitch_horn_length", fmu.model.start("hub.pitch_horn_length"))
+    revolutions = plan.periods // case.harmonic
+    row = case.describe()
+    row.update(blade_metrics(device_window(channel, plan), servo, channel["root.torque"],
+                             2 * math.pi * case.excitation_frequency_hz, horn_arm, revolutions, case.mode))
+    row.update({"lag_mode_frequency_hz": lag[0][0], "lag_mode_damping_ratio": lag[0][1], "revolutions": revolutions})
+    row.update(run_columns(plan, started))
+    return row
+
+
+@dataclass(frozen=True)
+class Backend:
+    """What the sweep needs to know about a backend besides its case runner: its FMU, modes and default grid,
+    its CSV, plots and progress line, and what its --amplitude means."""
+
+    runner: Callable[[Case], dict]
+    fmu: Path
+    modes: tuple[str, ...]
+    columns: list[str]
+    amplitude_column: str
+    amplitude_variable: str  # the FMU variable --amplitude sets; its range bounds it
+    default_amplitude: float | None  # None: the FMU's start value of amplitude_variable
+    grid: dict
+    quick: dict
+    settle_tolerance: float
+    required: tuple[str, ...]  # variables the FMU must declare
+    ratio: str  # the column the summary reports (lower is better)
+    csv_name: str
+    plots: Callable[[Sequence[dict], Path, Path, float], list[Path]]
+    progress: Callable[[dict], str]
+    window_note: Callable[[Sequence[Case], Path], str]
+    ranges: Callable[[argparse.Namespace], list[tuple[str, list[float], str]]]  # (what, values, variable)
 
 
 # --------------------------------------------------------------------------------------------------
@@ -663,15 +900,25 @@ def _progress_line(done: int, total: int, case: Case, row: dict | None, error: s
     head = f"[{done:{len(str(total))}d}/{total} {100 * done / total:5.1f}%] {case.label()}"
     if error is not None:
         return f"{head}  FAILED: {error}"
-    return (f"{head}  |Xc/W|={row['transmissibility']:9.4f}  |Fs|/(k1 W)={row['force_transmissibility']:9.4f}  "
-            f"{row['steady_state']:9s} {row['engagements_per_cycle']:4.1f} eng/cycle  "
+    return (f"{head}  {BACKENDS[case.backend].progress(row)}  {row['steady_state']:9s} "
+            f"{row['engagements_per_cycle']:4.1f} eng/cycle  "
             f"{row['run_time_s']:5.2f} s  (elapsed {time.perf_counter() - t0:6.1f} s)")
 
 
-def run_sweep(cases: Sequence[Case], client=None, runner: Callable[[Case], dict] = run_case_device,
+def _device_progress(row: dict) -> str:
+    return f"|Xc/W|={row['transmissibility']:9.4f}  |Fs|/(k1 W)={row['force_transmissibility']:9.4f}"
+
+
+def _blade_progress(row: dict) -> str:
+    return (f"servo {row['servo_load_amplitude_n']:8.4f} N  servo/root={row['servo_load_ratio']:7.4f}  "
+            f"|Xc/W|={row['motion_ratio']:7.4f}")
+
+
+def run_sweep(cases: Sequence[Case], client=None, runner: Callable[[Case], dict] | None = None,
               echo: Callable[[str], None] | None = print) -> SweepResult:
-    """Run every case: as tasks on the Dask `client`, or in this process if it is None. One progress line per
-    finished case (as they complete). A failed case is reported and left out of the rows."""
+    """Run every case: as tasks on the Dask `client`, or in this process if it is None, with `runner` or else
+    its backend's runner. One progress line per finished case (as they complete). A failed case is reported
+    and left out of the rows."""
     t0 = time.perf_counter()
     result = SweepResult(rows=[])
     total = len(cases)
@@ -684,21 +931,22 @@ def run_sweep(cases: Sequence[Case], client=None, runner: Callable[[Case], dict]
         if echo:
             echo(_progress_line(done, total, case, row, error, t0))
 
+    runners = {case: runner or BACKENDS[case.backend].runner for case in cases}
     if client is None:
         for i, case in enumerate(cases, 1):
             try:
-                record(i, case, runner(case), None)
+                record(i, case, runners[case](case), None)
             except Exception as e:  # reported, and the sweep goes on
                 record(i, case, None, f"{type(e).__name__}: {e}")
     else:
         from distributed import as_completed
 
-        _ship_code(client, runner)
+        _ship_code(client, set(runners.values()))
         for source in {c.fmu for c in cases}:
-            client.register_plugin(DeviceFmuPlugin(source))
+            client.register_plugin(FmuPlugin(source))
         futures = {}
         for case in cases:
-            future = client.submit(runner, case, pure=False, retries=1)  # retries: a lost worker
+            future = client.submit(runners[case], case, pure=False, retries=1)  # retries: a lost worker
             futures[future.key] = (future, case)
         try:
             for done, (future, outcome) in enumerate(
@@ -717,31 +965,36 @@ def run_sweep(cases: Sequence[Case], client=None, runner: Callable[[Case], dict]
     return result
 
 
-def _ship_code(client, runner: Callable) -> None:
-    """Make the runner's module importable on a cluster that does not have this file (another machine, another
-    folder). A script's own code (__main__) is sent by value with every task anyway. An imported module is
-    pickled by reference, so for an external scheduler its file is uploaded to the scheduler (which unpickles
-    the task graph) and to the workers with Client.upload_file. Not for a LocalCluster: its workers inherit
-    this process' sys.path, and its scheduler runs in this process, where upload_file would reload the module."""
-    module = sys.modules.get(getattr(runner, "__module__", ""))
-    if module is None or module.__name__ == "__main__" or not getattr(module, "__file__", None):
-        return
+def _ship_code(client, runners: Iterable[Callable]) -> None:
+    """Make the runners' modules, and the example modules they import (HELPER_MODULES), importable on a cluster
+    that does not have these files (another machine, another folder). A script's own code (__main__) is sent by
+    value with every task anyway, but what it imports is not. An imported module is pickled by reference, so for
+    an external scheduler its file is uploaded to the scheduler (which unpickles the task graph) and to the
+    workers with Client.upload_file. Not for a LocalCluster: its workers inherit this process' sys.path, and its
+    scheduler runs in this process, where upload_file would reload the module."""
     if getattr(client, "cluster", None) is not None:
         return
-    if Path(module.__file__).stem != module.__name__.rpartition(".")[2] or "." in module.__name__:
-        raise RuntimeError(f"import {Path(module.__file__).name} as a top-level module to run it on Dask, "
-                           f"not as {module.__name__}")
-    client.upload_file(module.__file__)
+    files = list(HELPER_MODULES)
+    for runner in runners:
+        module = sys.modules.get(getattr(runner, "__module__", ""))
+        if module is None or module.__name__ == "__main__" or not getattr(module, "__file__", None):
+            continue
+        if Path(module.__file__).stem != module.__name__.rpartition(".")[2] or "." in module.__name__:
+            raise RuntimeError(f"import {Path(module.__file__).name} as a top-level module to run it on Dask, "
+                               f"not as {module.__name__}")
+        files.append(Path(module.__file__))
+    for path in dict.fromkeys(files):  # in order, once each: fmu_case before the modules that import it
+        client.upload_file(str(path))
 
 
 def _row_order(row: dict) -> tuple:
-    mode = MODES.index(row["mode"]) if row["mode"] in MODES else len(MODES)
+    mode = BLADE_MODES.index(row["mode"]) if row["mode"] in BLADE_MODES else len(BLADE_MODES)
     return (mode, row["friction_capacity_n"], row["rotor_speed_rad_s"], row["harmonic"])
 
 
-def write_csv(rows: Sequence[dict], path: Path) -> None:
+def write_csv(rows: Sequence[dict], path: Path, columns: Sequence[str] = COLUMNS) -> None:
     with open(path, "w", newline="") as fh:
-        writer = csv.DictWriter(fh, fieldnames=COLUMNS, extrasaction="raise")
+        writer = csv.DictWriter(fh, fieldnames=columns, extrasaction="raise")
         writer.writeheader()
         writer.writerows(rows)
 
@@ -761,15 +1014,17 @@ def _edges(values: Sequence[float]) -> np.ndarray:
 def _grid_axes(rows: Sequence[dict]):
     speeds = sorted({r["rotor_speed_rad_s"] for r in rows})
     harmonics = sorted({r["harmonic"] for r in rows})
-    modes = [m for m in MODES if any(r["mode"] == m for r in rows)]
+    modes = [m for m in BLADE_MODES if any(r["mode"] == m for r in rows)]
     capacities = sorted({r["friction_capacity_n"] for r in rows})
     return speeds, harmonics, modes, capacities
 
 
-def plot_maps(rows: Sequence[dict], p: dict, quantity: str, label: str, path: Path) -> None:
+def plot_maps(rows: Sequence[dict], quantity: str, label: str, path: Path, resonances: dict | None = None,
+              caption: str = "") -> None:
     """One heat map per (capacity, mode): `quantity` over rotor speed (x) and harmonic N (y), log colour scale
-    shared by all; the passive resonances N Omega / 2 pi = f_n drawn as lines; o = locked steady state,
-    x = slipping (engaged, not stuck) in the cells."""
+    shared by all (a mode without a positive value, the rigid link's motion ratio, is left out); the passive
+    resonances N Omega / 2 pi = f_n ({"unlocked": rad/s, "locked": rad/s}) drawn as lines; o = locked steady
+    state, x = slipping (engaged, not stuck) in the cells."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -777,6 +1032,7 @@ def plot_maps(rows: Sequence[dict], p: dict, quantity: str, label: str, path: Pa
     from matplotlib.colors import LogNorm
 
     speeds, harmonics, modes, capacities = _grid_axes(rows)
+    modes = [m for m in modes if any(r["mode"] == m and r[quantity] > 0 for r in rows)]
     index = {(r["mode"], r["friction_capacity_n"], r["rotor_speed_rad_s"], r["harmonic"]): r for r in rows}
     values = np.array([r[quantity] for r in rows if r[quantity] > 0])
     norm = LogNorm(vmin=values.min(), vmax=values.max())
@@ -784,9 +1040,6 @@ def plot_maps(rows: Sequence[dict], p: dict, quantity: str, label: str, path: Pa
                              squeeze=False, sharex=True, sharey=True, constrained_layout=True)
     x_edges, y_edges = _edges(speeds), _edges(harmonics)
     dense = np.linspace(x_edges[0], x_edges[-1], 200)
-    resonances = {"unlocked": math.sqrt(p["device.k1"] / p["device.controlled_mass"]),
-                  "locked": math.sqrt((p["device.k1"] + p["device.k2"])
-                                      / (p["device.actuating_mass"] + p["device.controlled_mass"]))}
     mesh = None
     for i, capacity in enumerate(capacities):
         for j, mode in enumerate(modes):
@@ -804,7 +1057,7 @@ def plot_maps(rows: Sequence[dict], p: dict, quantity: str, label: str, path: Pa
                     if marker:
                         ax.plot(s, n, marker, color="white", ms=4, mfc="none", mew=0.8)
             mesh = ax.pcolormesh(x_edges, y_edges, np.ma.masked_invalid(z), norm=norm, cmap="viridis", shading="flat")
-            for name, wn in resonances.items():
+            for name, wn in (resonances or {}).items():
                 ax.plot(dense, wn / dense, ls="--" if name == "unlocked" else ":", color="white", lw=1.0)
             ax.set_ylim(y_edges[0], y_edges[-1])
             ax.set_xlim(x_edges[0], x_edges[-1])
@@ -815,9 +1068,7 @@ def plot_maps(rows: Sequence[dict], p: dict, quantity: str, label: str, path: Pa
             if j == 0:
                 ax.set_ylabel("harmonic N [/rev]")
     fig.colorbar(mesh, ax=axes, shrink=0.8, label=label)
-    fig.suptitle(f"{label}: pitch-horn amplitude {rows[0]['excitation_amplitude_m'] * 1e3:g} mm; "
-                 "dashed: unlocked resonance, dotted: locked resonance; o locked steady state, x slipping",
-                 fontsize=9)
+    fig.suptitle(f"{label}: {caption}; o locked steady state, x slipping", fontsize=9)
     fig.savefig(path, dpi=120)
     plt.close(fig)
 
@@ -858,9 +1109,12 @@ def plot_vs_frequency(rows: Sequence[dict], p: dict, path: Path) -> None:
     plt.close(fig)
 
 
-def plot_capacity_curves(rows: Sequence[dict], path: Path, nominal_speed: float = NOMINAL_ROTOR_SPEED) -> None:
-    """At the grid's rotor speed nearest `nominal_speed`, one column per harmonic: transmissibility (top) and
-    friction energy per cycle (bottom) against the friction capacity; the unlocked device as a line."""
+def plot_capacity_curves(rows: Sequence[dict], path: Path, nominal_speed: float = NOMINAL_ROTOR_SPEED,
+                         quantity: str = "transmissibility", label: str = "|X_c / W_bl|",
+                         energy: str = "friction_energy_per_cycle_j", energy_label: str = "friction energy per cycle [J]") -> None:
+    """At the grid's rotor speed nearest `nominal_speed`, one column per harmonic: `quantity` (top) and the
+    friction energy (bottom) against the friction capacity; the modes without a contact (unlocked, rigid) as
+    lines."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -878,12 +1132,12 @@ def plot_capacity_curves(rows: Sequence[dict], path: Path, nominal_speed: float 
             if not sel:
                 continue
             caps = [r["friction_capacity_n"] for r in sel]
-            if mode == "unlocked":
-                top.axhline(np.mean([r["transmissibility"] for r in sel]), color=COLORS[mode], ls=":", label=mode)
+            if mode in ("unlocked", "rigid"):
+                top.axhline(np.mean([r[quantity] for r in sel]), color=COLORS[mode], ls=":", label=mode)
                 continue
-            top.plot(caps, [r["transmissibility"] for r in sel], "o-" if mode == "switched" else "s--",
+            top.plot(caps, [r[quantity] for r in sel], "o-" if mode == "switched" else "s--",
                      color=COLORS[mode], ms=4, label=mode)
-            bottom.plot(caps, [r["friction_energy_per_cycle_j"] for r in sel],
+            bottom.plot(caps, [r[energy] for r in sel],
                         "o-" if mode == "switched" else "s--", color=COLORS[mode], ms=4, label=mode)
         f = n * speed / (2 * math.pi)
         top.set_title(f"N = {n} ({f:.1f} Hz)", fontsize=9)
@@ -896,8 +1150,8 @@ def plot_capacity_curves(rows: Sequence[dict], path: Path, nominal_speed: float 
         bottom.set_xlabel("friction capacity F_max [N]")
         for a in (top, bottom):
             a.grid(True, which="both", alpha=0.3)
-    axes[0][0].set_ylabel("|X_c / W_bl|")
-    axes[1][0].set_ylabel("friction energy per cycle [J]")
+    axes[0][0].set_ylabel(label)
+    axes[1][0].set_ylabel(energy_label)
     axes[0][0].legend(fontsize=7)
     fig.suptitle(f"Friction capacity at Omega = {speed:g} rad/s", fontsize=10)
     fig.savefig(path, dpi=120)
@@ -905,41 +1159,115 @@ def plot_capacity_curves(rows: Sequence[dict], path: Path, nominal_speed: float 
 
 
 def write_plots(rows: Sequence[dict], p: dict, out: Path, nominal_speed: float = NOMINAL_ROTOR_SPEED) -> list[Path]:
+    """The device backend's plots; p: its parameters (fmu_defaults, with the case's amplitude)."""
     paths = [out / "transmissibility_maps.png", out / "force_transmissibility_maps.png",
              out / "transmissibility_vs_frequency.png", out / "friction_capacity_curves.png"]
-    plot_maps(rows, p, "transmissibility", "|X_c / W_bl|", paths[0])
-    plot_maps(rows, p, "force_transmissibility", "|F_s| / (k1 |W_bl|)", paths[1])
+    resonances = {"unlocked": math.sqrt(p["device.k1"] / p["device.controlled_mass"]),
+                  "locked": math.sqrt((p["device.k1"] + p["device.k2"])
+                                      / (p["device.actuating_mass"] + p["device.controlled_mass"]))}
+    caption = (f"pitch-horn amplitude {rows[0]['excitation_amplitude_m'] * 1e3:g} mm; "
+               "dashed: unlocked resonance, dotted: locked resonance")
+    plot_maps(rows, "transmissibility", "|X_c / W_bl|", paths[0], resonances, caption)
+    plot_maps(rows, "force_transmissibility", "|F_s| / (k1 |W_bl|)", paths[1], resonances, caption)
     plot_vs_frequency(rows, p, paths[2])
     plot_capacity_curves(rows, paths[3], nominal_speed)
     return paths
 
 
-def summary(rows: Sequence[dict]) -> list[str]:
-    """A few numbers: per mode the range of transmissibility, and how often switching beats both passive modes."""
+def _device_plots(rows: Sequence[dict], fmu: Path, out: Path, nominal_speed: float) -> list[Path]:
+    p = fmu_defaults(fmu)
+    p["excitation.amplitude"] = rows[0]["excitation_amplitude_m"]
+    return write_plots(rows, p, out, nominal_speed)
+
+
+def write_blade_plots(rows: Sequence[dict], out: Path, nominal_speed: float = NOMINAL_ROTOR_SPEED) -> list[Path]:
+    """The blade backend's plots: maps of the servo-load ratio and of the motion ratio, and the capacity curves."""
+    paths = [out / "blade_servo_load_ratio_maps.png", out / "blade_motion_ratio_maps.png",
+             out / "blade_friction_capacity_curves.png"]
+    caption = f"{rows[0]['hh_amplitude_n_per_m']:g} N/m (x/R)^2 N/rev flap load"
+    plot_maps(rows, "servo_load_ratio", "servo load / (root torque / d)", paths[0], None, caption)
+    plot_maps(rows, "motion_ratio", "|X_c / W_bl|", paths[1], None, caption)
+    plot_capacity_curves(rows, paths[2], nominal_speed, "servo_load_ratio", "servo load / (root torque / d)",
+                         "friction_energy_per_rev_j", "friction energy per revolution [J]")
+    return paths
+
+
+def summary(rows: Sequence[dict], ratio: str = "transmissibility") -> list[str]:
+    """A few numbers: per mode the range of the `ratio` column, and how often switching beats every passive
+    mode (every other mode in the rows)."""
     lines = []
-    for mode in MODES:
-        t = np.array([r["transmissibility"] for r in rows if r["mode"] == mode])
-        if len(t):
-            states = sorted({r["steady_state"] for r in rows if r["mode"] == mode})
-            lines.append(f"{mode:8s}: {len(t)} cases, |Xc/W| min {t.min():.4f} median {np.median(t):.4f} "
-                         f"max {t.max():.4f}; steady states {', '.join(states)}")
+    modes = [m for m in BLADE_MODES if any(r["mode"] == m for r in rows)]
+    for mode in modes:
+        t = np.array([r[ratio] for r in rows if r["mode"] == mode])
+        states = sorted({r["steady_state"] for r in rows if r["mode"] == mode})
+        lines.append(f"{mode:8s}: {len(t)} cases, {ratio} min {t.min():.4f} median {np.median(t):.4f} "
+                     f"max {t.max():.4f}; steady states {', '.join(states)}")
+    passive = [m for m in modes if m != "switched"]
     index = {(r["mode"], r["friction_capacity_n"], r["rotor_speed_rad_s"], r["harmonic"]): r for r in rows}
     wins, compared, ratios = 0, 0, []
     for (mode, c, s, n), r in index.items():
-        if mode != "switched":
-            continue
-        u, lk = index.get(("unlocked", c, s, n)), index.get(("locked", c, s, n))
-        if u is None or lk is None:
+        others = [index.get((m, c, s, n)) for m in passive]
+        if mode != "switched" or len(passive) < 2 or any(o is None for o in others):
             continue
         compared += 1
-        best_passive = min(u["transmissibility"], lk["transmissibility"])
-        ratios.append(r["transmissibility"] / best_passive)
-        wins += r["transmissibility"] < best_passive
+        best_passive = min(o[ratio] for o in others)
+        ratios.append(r[ratio] / best_passive)
+        wins += r[ratio] < best_passive
     if compared:
         ratios = np.array(ratios)
-        lines.append(f"switched below both passive modes in {wins}/{compared} cases; switched / best passive: "
-                     f"median {np.median(ratios):.3f}, min {ratios.min():.3f}, max {ratios.max():.3f}")
+        lines.append(f"switched below all of {', '.join(passive)} in {wins}/{compared} cases; switched / best "
+                     f"passive: median {np.median(ratios):.3f}, min {ratios.min():.3f}, max {ratios.max():.3f}")
     return lines
+
+
+def _device_window_note(cases: Sequence[Case], fmu: Path) -> str:
+    p = fmu_defaults(fmu)
+    p["excitation.amplitude"] = cases[0].excitation_amplitude
+    tolerance = cases[0].settle_tolerance
+    settles = [settle_time(p, 2 * math.pi * c.excitation_frequency_hz, tolerance) for c in cases]
+    slowest = min(linear_subsystems(p), key=lambda s: s[1])
+    return (f"fit window: {cases[0].periods} periods after {min(settles):.2f}-{max(settles):.2f} s of settling "
+            f"(start transient below {tolerance:g} x amplitude; slowest: {slowest[0]}, decay rate {slowest[1]:g} /s)")
+
+
+def _blade_window_note(cases: Sequence[Case], fmu: Path) -> str:
+    tolerance = cases[0].settle_tolerance
+    return (f"fit window: at least {cases[0].periods} excitation periods in whole revolutions, after the settling "
+            f"ln(1 / {tolerance:g}) / sigma_lag rounded up to whole revolutions (sigma_lag: the decay rate of the "
+            f"FMU's least damped lag mode at the case's speed; in the CSV)")
+
+
+def _device_ranges(args: argparse.Namespace) -> list[tuple[str, list[float], str]]:
+    frequencies = [n * s / (2 * math.pi) for s in args.speeds for n in args.harmonics]
+    return [("--amplitude", [args.amplitude], "excitation.amplitude"),
+            ("excitation frequency N Omega / 2 pi (Hz, from --speeds and --harmonics)", frequencies,
+             "excitation.frequency")]
+
+
+def _blade_ranges(args: argparse.Namespace) -> list[tuple[str, list[float], str]]:
+    return [("--amplitude", [args.amplitude], "aero.hh_amplitude"),
+            ("--harmonics", args.harmonics, "aero.hh_harmonic"),
+            ("--speeds", args.speeds, "modes.rotor_speed")]
+
+
+BACKENDS: dict[str, Backend] = {
+    "device": Backend(
+        runner=run_case_device, fmu=DEFAULT_FMU, modes=MODES, columns=COLUMNS,
+        amplitude_column="excitation_amplitude_m", amplitude_variable="excitation.amplitude", default_amplitude=None,
+        grid={"speeds": DEFAULT_SPEEDS, "harmonics": DEFAULT_HARMONICS, "capacities": DEFAULT_CAPACITIES},
+        quick=QUICK, settle_tolerance=DEFAULT_SETTLE_TOLERANCE,
+        required=DEVICE_PARAMETERS + DEVICE_OUTPUTS + ("device.mode", "excitation.mode", "device.engaged"),
+        ratio="transmissibility", csv_name="transmissibility_sweep.csv", plots=_device_plots,
+        progress=_device_progress, window_note=_device_window_note, ranges=_device_ranges),
+    "blade": Backend(
+        runner=run_case_blade, fmu=DEFAULT_BLADE_FMU, modes=BLADE_MODES, columns=BLADE_COLUMNS,
+        amplitude_column="hh_amplitude_n_per_m", amplitude_variable="aero.hh_amplitude",
+        default_amplitude=DEFAULT_BLADE_AMPLITUDE, grid=BLADE_GRID, quick=BLADE_QUICK,
+        settle_tolerance=DEFAULT_BLADE_SETTLE_TOLERANCE, required=BLADE_PARAMETERS + BLADE_OUTPUTS,
+        ratio="servo_load_ratio", csv_name="transmissibility_sweep_blade.csv",
+        plots=lambda rows, fmu, out, nominal: write_blade_plots(rows, out, nominal),
+        progress=_blade_progress, window_note=_blade_window_note, ranges=_blade_ranges),
+}
 
 
 # --------------------------------------------------------------------------------------------------
@@ -996,11 +1324,12 @@ def _int_list(text: str) -> list[int]:
 
 
 def _modes(text: str) -> list[str]:
+    """Any mode of either backend, in BLADE_MODES order; parse_args checks them against the chosen backend's."""
     modes = [m.strip() for m in text.split(",") if m.strip()]
-    bad = [m for m in modes if m not in MODES]
+    bad = [m for m in modes if m not in BLADE_MODES]
     if bad or not modes:
-        raise argparse.ArgumentTypeError(f"bad modes {text!r}: choose from {', '.join(MODES)}")
-    return [m for m in MODES if m in modes]
+        raise argparse.ArgumentTypeError(f"bad modes {text!r}: choose from {', '.join(BLADE_MODES)}")
+    return [m for m in BLADE_MODES if m in modes]
 
 
 def _positive(kind: type, what: str):
@@ -1020,26 +1349,36 @@ def build_parser() -> argparse.ArgumentParser:
         description=__doc__.splitlines()[0],
         epilog="Lists: comma-separated numbers or inclusive ranges start:stop[:step], e.g. 150:220:5,206.",
     )
-    parser.add_argument("--fmu", type=Path, default=DEFAULT_FMU, help="the ImpedanceDevice FMU (default: %(default)s)")
     parser.add_argument("--backend", choices=sorted(BACKENDS), default="device",
-                        help="which model supplies the pitch-horn motion (default: %(default)s)")
+                        help="device: ImpedanceDevice.fmu under a prescribed pitch-horn motion; blade: RotorBlade.fmu "
+                             "with the device (or the rigid link) under the blade's N/rev flap load "
+                             "(default: %(default)s)")
+    parser.add_argument("--fmu", type=Path, default=None,
+                        help=f"the backend's FMU (default: {DEFAULT_FMU} or, for the blade, {DEFAULT_BLADE_FMU})")
     parser.add_argument("--speeds", type=_grid_argument(float, "speeds", lambda v: v > 0, "> 0"),
-                        default=None, help=f"rotor speeds Omega, rad/s (default {DEFAULT_SPEEDS})")
+                        default=None, help=f"rotor speeds Omega, rad/s (default {DEFAULT_SPEEDS}; "
+                                           f"blade {BLADE_GRID['speeds']})")
     parser.add_argument("--harmonics", type=_int_list, default=None,
                         help=f"excitation harmonics N, per rev (default {DEFAULT_HARMONICS})")
-    parser.add_argument("--modes", type=_modes, default=list(MODES), help="device modes (default: all)")
+    parser.add_argument("--modes", type=_modes, default=None,
+                        help=f"modes (default: all of the backend's: {', '.join(MODES)}; blade also rigid)")
     parser.add_argument("--capacities", type=_grid_argument(float, "capacities", lambda v: v >= 0, ">= 0"),
-                        default=None, help=f"friction capacities F_max, N (default {DEFAULT_CAPACITIES})")
+                        default=None, help=f"friction capacities F_max, N (default {DEFAULT_CAPACITIES}; "
+                                           f"blade {BLADE_GRID['capacities']})")
     parser.add_argument("--amplitude", type=_positive(float, "--amplitude"), default=None,
-                        help="pitch-horn amplitude, m (default: the FMU's excitation.amplitude)")
+                        help="device: pitch-horn amplitude, m (default: the FMU's excitation.amplitude); blade: "
+                             f"the N/rev flap load aero.hh_amplitude, N/m at the tip (default {DEFAULT_BLADE_AMPLITUDE:g})")
     parser.add_argument("--periods", type=int, default=DEFAULT_PERIODS,
                         help="excitation periods in the fit window, >= 2 (default %(default)s)")
-    parser.add_argument("--settle-tolerance", type=float, default=DEFAULT_SETTLE_TOLERANCE,
-                        help="start transient left when the window starts, relative to the pitch-horn amplitude, "
-                             "in (0, 1) (default %(default)s)")
+    parser.add_argument("--settle-tolerance", type=float, default=None,
+                        help="start transient left when the window starts, in (0, 1): device, relative to the "
+                             f"pitch-horn amplitude (default {DEFAULT_SETTLE_TOLERANCE:g}); blade, the lag mode's "
+                             f"relative to its start (default {DEFAULT_BLADE_SETTLE_TOLERANCE:g})")
     parser.add_argument("--quick", action="store_true",
                         help=f"a tiny grid: speeds {QUICK['speeds']}, harmonics {QUICK['harmonics']}, "
-                             f"capacities {QUICK['capacities']} (explicit grids still win)")
+                             f"capacities {QUICK['capacities']}; blade: speeds {BLADE_QUICK['speeds']}, harmonics "
+                             f"{BLADE_QUICK['harmonics']}, capacities {BLADE_QUICK['capacities']} "
+                             "(explicit grids still win)")
     parser.add_argument("--workers", type=int, default=min(os.cpu_count() or 1, 4),
                         help="LocalCluster workers; 0 runs the cases in this process without Dask (default %(default)s)")
     parser.add_argument("--threads-per-worker", type=int, default=1, help="(default %(default)s)")
@@ -1059,8 +1398,18 @@ def build_parser() -> argparse.ArgumentParser:
 def parse_args(argv: Sequence[str] | None = None) -> argparse.Namespace:
     parser = build_parser()
     args = parser.parse_args(argv)
-    grid = QUICK if args.quick else {"speeds": DEFAULT_SPEEDS, "harmonics": DEFAULT_HARMONICS,
-                                     "capacities": DEFAULT_CAPACITIES}
+    backend = BACKENDS[args.backend]
+    grid = backend.quick if args.quick else backend.grid
+    if args.fmu is None:
+        args.fmu = backend.fmu
+    if args.modes is None:
+        args.modes = list(backend.modes)
+    bad = [m for m in args.modes if m not in backend.modes]
+    if bad:
+        parser.error(f"--modes {','.join(bad)}: the {args.backend} backend has no such mode; choose from "
+                     f"{', '.join(backend.modes)}")
+    if args.settle_tolerance is None:
+        args.settle_tolerance = backend.settle_tolerance
     if args.speeds is None:
         args.speeds = parse_number_list(grid["speeds"], float)
     if args.harmonics is None:
@@ -1084,16 +1433,14 @@ def parse_args(argv: Sequence[str] | None = None) -> argparse.Namespace:
     except Exception as e:
         parser.error(f"--fmu {args.fmu} is not a readable FMU: {e}")
     names = {v.name: v for v in md.modelVariables}
-    missing = [n for n in DEVICE_PARAMETERS + DEVICE_OUTPUTS + ("device.mode", "excitation.mode", "device.engaged")
-               if n not in names]
+    missing = [n for n in backend.required if n not in names]
     if missing:
-        parser.error(f"--fmu {args.fmu} lacks the ImpedanceDevice variables {missing}")
+        parser.error(f"--fmu {args.fmu} lacks the variables of the {args.backend} backend {missing}")
     if args.amplitude is None:
-        args.amplitude = float(names["excitation.amplitude"].start)
-    _check_range(parser, "--amplitude", [args.amplitude], names["excitation.amplitude"])
-    frequencies = [n * s / (2 * math.pi) for s in args.speeds for n in args.harmonics]
-    _check_range(parser, "excitation frequency N Omega / 2 pi (Hz, from --speeds and --harmonics)", frequencies,
-                 names["excitation.frequency"])
+        args.amplitude = (backend.default_amplitude if backend.default_amplitude is not None
+                          else float(names[backend.amplitude_variable].start))
+    for what, values, variable in backend.ranges(args):
+        _check_range(parser, what, values, names[variable])
     return args
 
 
@@ -1108,19 +1455,15 @@ def _check_range(parser, what: str, values: Iterable[float], variable) -> None:
 
 def main(argv: Sequence[str] | None = None) -> int:
     args = parse_args(argv)
+    backend = BACKENDS[args.backend]
     source = FmuSource.from_path(args.fmu)
     cases = build_cases(args.speeds, args.harmonics, args.modes, args.capacities, args.amplitude, source,
-                        args.periods, args.settle_tolerance)
-    runner = BACKENDS[args.backend]
-    p = fmu_defaults(args.fmu)
-    p["excitation.amplitude"] = args.amplitude
-    print(f"{len(cases)} cases: {len(args.speeds)} rotor speeds {args.speeds[0]:g}-{args.speeds[-1]:g} rad/s x "
-          f"harmonics {args.harmonics} x modes {args.modes} x capacities {args.capacities} N; "
-          f"pitch-horn amplitude {args.amplitude:g} m")
-    settles = [settle_time(p, 2 * math.pi * c.excitation_frequency_hz, args.settle_tolerance) for c in cases]
-    slowest = min(linear_subsystems(p), key=lambda s: s[1])
-    print(f"fit window: {args.periods} periods after {min(settles):.2f}-{max(settles):.2f} s of settling (start "
-          f"transient below {args.settle_tolerance:g} x amplitude; slowest: {slowest[0]}, decay rate {slowest[1]:g} /s)")
+                        args.periods, args.settle_tolerance, args.backend)
+    runner = backend.runner
+    print(f"{len(cases)} cases ({args.backend} backend, {args.fmu.name}): {len(args.speeds)} rotor speeds "
+          f"{args.speeds[0]:g}-{args.speeds[-1]:g} rad/s x harmonics {args.harmonics} x modes {args.modes} x "
+          f"capacities {args.capacities} N; {backend.amplitude_column} {args.amplitude:g}")
+    print(backend.window_note(cases, args.fmu))
     args.out.mkdir(parents=True, exist_ok=True)
 
     try:
@@ -1137,14 +1480,14 @@ def main(argv: Sequence[str] | None = None) -> int:
     except OSError as e:
         sys.exit(f"could not reach the Dask scheduler {args.scheduler or '(local)'}: {e}")
 
-    csv_path = args.out / "transmissibility_sweep.csv"
-    write_csv(result.rows, csv_path)
+    csv_path = args.out / backend.csv_name
+    write_csv(result.rows, csv_path, backend.columns)
     print(f"wrote {csv_path} ({len(result.rows)} rows) in {result.wall_time_s:.1f} s wall time, "
           f"{sum(r['run_time_s'] for r in result.rows):.1f} s of case run time")
     if result.rows:
-        for path in write_plots(result.rows, p, args.out, args.nominal_speed):
+        for path in backend.plots(result.rows, args.fmu, args.out, args.nominal_speed):
             print(f"wrote {path}")
-        for line in summary(result.rows):
+        for line in summary(result.rows, backend.ratio):
             print(line)
     if result.failures:
         print(f"{len(result.failures)} of {len(cases)} cases failed:", file=sys.stderr)

@@ -244,3 +244,145 @@ def test_default_and_quick_grids(impedance_fmu):
     assert full.harmonics == [2, 3, 4, 5, 6] and full.modes == MODES and len(full.capacities) == 4
     quick = sweep.parse_args(["--fmu", str(impedance_fmu), "--quick"])
     assert len(quick.speeds) * len(quick.harmonics) * len(quick.modes) * len(quick.capacities) <= 24
+
+
+# --------------------------------------------------------------------------------------------------
+# The blade backend: RotorBlade.fmu with the device (or the rigid link) under the blade's N/rev flap load
+
+BLADE_SPEED = 206.0  # rad/s
+BLADE_HARMONIC = 4
+BLADE_CAPACITY = 2.0  # N, device_hover's: the locked contact slips, the switched one switches
+BLADE_AMPLITUDE = 2000.0  # N/m (x/R)^2
+BLADE_MODES = ["rigid", "switched"]
+# Short runs: the lag transient to 1e-2 of its start (0.51 s at 206 rad/s), 8 excitation periods (2 revolutions).
+BLADE_SETTLE_TOLERANCE = 1e-2
+BLADE_PERIODS = 8
+
+
+@pytest.fixture(scope="module")
+def blade_fmu():
+    path = ROOT / "dist" / "RotorBlade.fmu"
+    if not path.is_file():
+        pytest.fail(f"{path} is missing: build it with `make fmu`", pytrace=False)
+    return path
+
+
+@pytest.fixture(scope="module")
+def blade_sweep(blade_fmu, tmp_path_factory):
+    source = sweep.FmuSource.from_path(blade_fmu)
+    cases = sweep.build_cases([BLADE_SPEED], [BLADE_HARMONIC], BLADE_MODES, [BLADE_CAPACITY], BLADE_AMPLITUDE, source,
+                              BLADE_PERIODS, BLADE_SETTLE_TOLERANCE, backend="blade")
+    lines: list[str] = []
+    with sweep.dask_client(workers=2, threads_per_worker=1, processes=True) as client:
+        result = sweep.run_sweep(cases, client, echo=lines.append)
+    csv_path = tmp_path_factory.mktemp("blade_sweep") / "transmissibility_sweep_blade.csv"
+    sweep.write_csv(result.rows, csv_path, sweep.BLADE_COLUMNS)
+    with open(csv_path, newline="") as fh:
+        reader = csv.DictReader(fh)
+        header, rows = reader.fieldnames, list(reader)
+    return {"cases": cases, "result": result, "lines": lines, "header": header,
+            "rows": {r["mode"]: r for r in rows}, "n_rows": len(rows), "out": csv_path.parent}
+
+
+def test_blade_csv_has_a_row_per_case_with_the_documented_columns(blade_sweep):
+    result = blade_sweep["result"]
+    assert not result.failures, "\n".join(f"{c.label()}: {e}" for c, e in result.failures)
+    assert blade_sweep["header"] == sweep.BLADE_COLUMNS
+    assert blade_sweep["n_rows"] == len(BLADE_MODES) and set(blade_sweep["rows"]) == set(BLADE_MODES)
+    assert len(blade_sweep["lines"]) == len(BLADE_MODES) and all("/2 " in line for line in blade_sweep["lines"])
+    for mode, r in blade_sweep["rows"].items():
+        assert float(r["rotor_speed_rad_s"]) == BLADE_SPEED and int(r["harmonic"]) == BLADE_HARMONIC
+        assert float(r["hh_amplitude_n_per_m"]) == BLADE_AMPLITUDE
+        assert r["worker"].startswith("tcp://")
+        # Whole revolutions after whole revolutions of settling; at least BLADE_PERIODS excitation periods.
+        rev = 2 * math.pi / BLADE_SPEED
+        assert int(r["periods"]) == int(r["revolutions"]) * BLADE_HARMONIC >= BLADE_PERIODS
+        settle_revs = float(r["settle_time_s"]) / rev
+        assert settle_revs == pytest.approx(round(settle_revs), abs=1e-9)
+        # The settling is ln(1 / tolerance) / sigma of the lag mode the FMU reports, rounded up to a revolution.
+        f, zeta = float(r["lag_mode_frequency_hz"]), float(r["lag_mode_damping_ratio"])
+        sigma = zeta * 2 * math.pi * f / math.sqrt(1 - zeta**2)
+        wanted = math.log(1 / BLADE_SETTLE_TOLERANCE) / sigma
+        assert wanted <= float(r["settle_time_s"]) < wanted + rev + 1e-9
+    assert blade_sweep["rows"]["rigid"]["steady_state"] == "rigid"
+    assert blade_sweep["rows"]["rigid"]["motion_ratio"] == "nan", "the rigid link has no motion ratio"
+    assert float(blade_sweep["rows"]["switched"]["engagements"]) > 0
+
+
+def test_blade_ratios_are_consistent_with_the_amplitudes(blade_sweep, blade_fmu):
+    from fmpy import read_model_description
+
+    horn_arm = float({v.name: v for v in read_model_description(str(blade_fmu)).modelVariables}[
+        "hub.pitch_horn_length"].start)
+    for mode, r in blade_sweep["rows"].items():
+        root_load = float(r["root_torque_amplitude_nm"]) / horn_arm
+        assert float(r["root_pitching_load_n"]) == pytest.approx(root_load, rel=1e-12)
+        assert float(r["servo_load_ratio"]) == pytest.approx(float(r["servo_load_amplitude_n"]) / root_load, rel=1e-12)
+        if mode != "rigid":
+            assert float(r["motion_ratio"]) == pytest.approx(
+                float(r["swashplate_amplitude_m"]) / float(r["pitch_horn_amplitude_m"]), rel=1e-12)
+    # The rigid link carries the root torque to the swashplate through the horn arm, to within the pitch inertia
+    # and geometry of the root (seen: 1.004).
+    assert float(blade_sweep["rows"]["rigid"]["servo_load_ratio"]) == pytest.approx(1.0, abs=0.02)
+
+
+def test_blade_rigid_servo_load_is_pitch_link_force_from_a_direct_fmpy_run(blade_sweep, blade_fmu):
+    """The same case through fmpy's simulate_fmu, its start values written out here (examples/device_hover.py's
+    hover case at the sweep's step), and the N/rev amplitude of pitch_link.force as the discrete Fourier
+    coefficient over the row's window."""
+    from fmpy import simulate_fmu
+
+    r = blade_sweep["rows"]["rigid"]
+    step, n = float(r["solver_step_s"]), int(r["samples_per_period"])
+    first = round(float(r["settle_time_s"]) / step)
+    count = int(r["periods"]) * n
+    start = {"rotor.omega_input": BLADE_SPEED, "modes.rotor_speed": BLADE_SPEED,
+             "aero.enabled": True, "control.collective": 0.1,
+             "aero.hh_amplitude": BLADE_AMPLITUDE, "aero.hh_harmonic": BLADE_HARMONIC,
+             "device.support_stiffness": 2.75e5, "device.support_damping": 20.0, "hub.lag_hinge_stiffness": 50.0,
+             "hub.lag_damper": 5.0, "rotor.blade_count": 4, "solver.step": step}
+    md = read_model_description_items(blade_fmu)
+    for name, item in (("rotor.speed_mode", "input"), ("initial.state", "steady"), ("hub.type", "articulated")):
+        start[name] = md[name][item]  # the items' values, by name
+    out = simulate_fmu(str(blade_fmu), fmi_type="CoSimulation", start_values=start, output=["pitch_link.force"],
+                       output_interval=step, stop_time=(first + count) * step)
+    k = np.rint(out["time"] / step).astype(int)
+    window = (k >= first) & (k < first + count)
+    assert np.count_nonzero(window) == count
+    omega = 2 * math.pi * float(r["excitation_frequency_hz"])
+    phasor = 2 / count * np.sum(out["pitch_link.force"][window] * np.exp(-1j * omega * k[window] * step))
+    assert float(r["servo_load_amplitude_n"]) == pytest.approx(abs(phasor), rel=1e-9)
+
+
+def read_model_description_items(fmu) -> dict:
+    from fmpy import read_model_description
+
+    return {v.name: {it.name: int(it.value) for it in v.declaredType.items}
+            for v in read_model_description(str(fmu)).modelVariables if v.type == "Enumeration" and v.declaredType}
+
+
+def test_blade_plots_are_written(blade_sweep):
+    for path in sweep.write_blade_plots(blade_sweep["result"].rows, blade_sweep["out"]):
+        assert path.is_file() and path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", path
+
+
+@pytest.mark.parametrize("argv,message", [
+    (["--backend", "rotor"], "invalid choice"),
+    (["--backend", "device", "--modes", "rigid"], "no such mode"),
+    (["--backend", "blade", "--harmonics", "65"], "outside the FMU's range"),
+    (["--backend", "blade", "--amplitude", "-1"], "--amplitude must be > 0"),
+    (["--backend", "blade", "--fmu", "/nonexistent/RotorBlade.fmu"], "is missing"),
+])
+def test_bad_blade_arguments_are_refused_with_a_message(capsys, argv, message):
+    with pytest.raises(SystemExit) as exit_:
+        sweep.parse_args(argv)
+    assert exit_.value.code == 2
+    assert message in capsys.readouterr().err
+
+
+def test_blade_backend_defaults(blade_fmu):
+    args = sweep.parse_args(["--backend", "blade", "--quick"])
+    assert args.fmu.name == "RotorBlade.fmu" and args.modes == ["rigid", "unlocked", "locked", "switched"]
+    assert args.amplitude == sweep.DEFAULT_BLADE_AMPLITUDE
+    assert args.settle_tolerance == sweep.DEFAULT_BLADE_SETTLE_TOLERANCE
+    assert sweep.BACKENDS["blade"].runner is sweep.run_case_blade
