@@ -2,21 +2,25 @@
 """Transmissibility sweep of the impedance control device on Dask: rotor speed x harmonic x mode x friction capacity.
 
 Every case of the grid (rotor speed Omega, excitation harmonic N, device mode, friction capacity) is one
-simulation of dist/ImpedanceDevice.fmu, run as one task on a Dask cluster: a LocalCluster on this machine by
-default (`--workers`), or an existing cluster given by its scheduler address (`--scheduler tcp://host:8786`),
+simulation of the backend's FMU (dist/ImpedanceDevice.fmu or dist/RotorBlade.fmu), run as one task on a Dask
+cluster: a LocalCluster on this machine by default (`--workers`), or an existing cluster given by its scheduler address (`--scheduler tcp://host:8786`),
 so the same sweep runs on one machine or many without changes. The FMU file is read once by the client and
 shipped to every worker by a worker plugin, which extracts it once per worker (not once per case) into the
 worker's local directory: the workers need fmpy and numpy, not a shared file system. A line is printed for
 every finished case.
 
-Backend. For now the physics backend is the stand-alone ImpedanceDevice.fmu driven by its built-in harmonic
-excitation (`excitation.mode = harmonic`): the pitch-horn point moves as A sin(2 pi f t) with
-f = N Omega / (2 pi), the N-th rotor harmonic. The one function that talks to an FMU is the case runner,
-`run_case_device(case) -> dict`: it simulates the case and hands the sampled steady-state window to
-`steady_state_metrics`, which does everything else. A later backend in which RotorBlade.fmu (the blade with
-the device in place of its pitch link) supplies the pitch-horn motion is one more runner,
-`run_case_blade(case) -> dict`, added to BACKENDS and chosen with `--backend`; the grid, the cluster, the
-analysis, the CSV and the plots stay as they are.
+Backends (`--backend`), one case runner each, sharing the grid, the cluster, the progress lines, the CSV
+writer and the plots (a `Backend` record in BACKENDS says what differs):
+- `device` (default), `run_case_device`: the stand-alone ImpedanceDevice.fmu driven by its built-in harmonic
+  excitation (`excitation.mode = harmonic`): the pitch-horn point moves as A sin(2 pi f t) with
+  f = N Omega / (2 pi), the N-th rotor harmonic (A: --amplitude, m). Method below.
+- `blade`, `run_case_blade`: RotorBlade.fmu in examples/device_hover.py's hover case (its start_values:
+  articulated hub, rotor.speed_mode = input, initial.state = steady, aero on, collective 0.1 rad, lag spring
+  50 N m/rad and damper 5 N m s/rad, a 2.75e5 N/m, 20 N s/m support under the swashplate) at the case's rotor
+  speed (rotor.omega_input = modes.rotor_speed = Omega), with the device in place of the pitch link in the
+  case's mode and friction capacity, or with the rigid link (mode `rigid`, the baseline). The blade excites
+  it: the N/rev flap load aero.hh_amplitude (x/R)^2 cos(N psi), aero.hh_harmonic = N (--amplitude, N/m,
+  default 2000). Method under "Blade backend" below; CSV transmissibility_sweep_blade.csv.
 
 Method (what each number in the CSV means):
 - Settling, from the damping. The FMU starts both masses where the pitch horn is and moving with it (springs
@@ -61,18 +65,54 @@ Method (what each number in the CSV means):
 - unlocked_linear_* and locked_linear_*: the analytical transfer functions of the linear limits
   (`linear_transfer`), for reference in every row.
 
+Blade backend (what each number in transmissibility_sweep_blade.csv means):
+- Settling, from the lag. The blade starts in its static equilibrium (initial.state = steady) and the N/rev load
+  switches on at t = 0; what rings longest is the least damped mode, and of the blade's own modes that is the
+  lag. The runner reads the FMU's mode table at the case's speed during initialization (mode[k].frequency in
+  Hz, mode[k].damping_ratio, mode[k].kind = lag), takes sigma = zeta omega_n of the least damped lag mode and
+  settles for ln(1 / settle_tolerance) / sigma (default tolerance 1e-3), rounded up to whole revolutions. With
+  the 5 N m s/rad lag damper the lag mode is 10.1 Hz at zeta = 0.14 (sigma = 9.0 /s; without the damper
+  zeta = 0.005 and sigma = 0.34 /s), so the settling is 0.76-0.79 s at 206 rad/s, longer than device_hover's
+  0.5 s (its 1%). Not covered by this rule, and reported by steady_state_drift instead: the switched contact's
+  own slow settling (its N/rev servo load approaches its final value at about 3.5 /s from rest at 206 rad/s,
+  4/rev, 2 N: 2% off after 0.5 s, 0.6% after 0.75 s, 0.05% after 1.5 s), and with the device the FMU's mode
+  table has a near-undamped mode at 1/rev (zeta = 0.0024) that the runs do not show ringing; it is left out.
+- Window: whole revolutions, at least `periods` excitation periods (ceil(periods / N) revolutions), sampled at
+  the device rule's n samples a period (so solver.step <= period / 64 and <= device.min_dwell: about 0.1 ms
+  at 4/rev, finer than device_hover's 0.25 ms, which moves the rigid link's 4/rev load by 2.6%). Every
+  communication step is one sample step, the settling's too, the same call sequence as any fixed-step master.
+- servo_load_amplitude_n: the N/rev amplitude of what the servos carry, device_hover.servo_load: the rigid
+  link's pitch_link.force, or the support spring and damper's k_s (x_c - x_rest) + c_s x_c' under the device
+  (not pitch_link.force, whose meaning in device mode may change). root_torque_amplitude_nm: of root.torque,
+  the blade's torque about its elastic axis at the root, the same output in every mode; root_pitching_load_n
+  = that / d (hub.pitch_horn_length), the force at the horn tip that would hold it. servo_load_ratio = servo
+  load / root pitching load: 1.004 for the rigid link (the rest: the root's pitch inertia and geometry).
+- swashplate_amplitude_m, pitch_horn_amplitude_m (swashplate.position, pitch_horn.displacement) and
+  motion_ratio = their ratio |X_c / W_bl|; the rigid link holds the horn tip still (both ~0), so its
+  motion_ratio is nan. steady_state_drift: of the servo load, as for the device. steady_state as for the
+  device, `rigid` for the rigid link; friction_energy_per_rev_j and dissipated_energy_per_rev_j per
+  revolution. lag_mode_frequency_hz, lag_mode_damping_ratio: the mode the settling came from.
+
 Writes under results/ (or --out):
   transmissibility_sweep.csv              one row per case (tidy)
   transmissibility_maps.png               |X_c / W_bl| over rotor speed and N, one map per mode and capacity
   force_transmissibility_maps.png         |F_s| / (k1 |W_bl|), likewise
   transmissibility_vs_frequency.png       every case against its excitation frequency, with the linear theory
   friction_capacity_curves.png            transmissibility and friction energy against the friction capacity
+and with --backend blade:
+  transmissibility_sweep_blade.csv        one row per case (tidy)
+  blade_servo_load_ratio_maps.png         servo load / root pitching load over rotor speed and N, per mode and capacity
+  blade_motion_ratio_maps.png             |X_c / W_bl|, likewise (the device's modes)
+  blade_friction_capacity_curves.png      the servo-load ratio and friction energy per rev against the capacity
 
 Run (dask.distributed installed; the FMU built with `make fmu`):
   .venv/bin/python examples/transmissibility_sweep.py                 # default grid, LocalCluster
   .venv/bin/python examples/transmissibility_sweep.py --quick         # a tiny grid, seconds
   .venv/bin/python examples/transmissibility_sweep.py --workers 8 --speeds 150:220:2.5 --harmonics 1:8
   .venv/bin/python examples/transmissibility_sweep.py --scheduler tcp://host:8786   # an existing cluster
+  .venv/bin/python examples/transmissibility_sweep.py --backend blade --quick --workers 2   # the blade, 8 cases
+On a remote cluster the workers get fmu_case.py and device_hover.py (which the blade backend imports) by
+Client.upload_file; they need fmpy and numpy.
 """
 
 from __future__ import annotations
