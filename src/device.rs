@@ -381,6 +381,10 @@ pub struct DeviceState {
     /// updates are only what the extrapolation missed.
     #[serde(default)]
     pub swashplate_acceleration: f64,
+    /// The external swashplate's velocity at the last update, as given (m/s): the switching
+    /// law acts when the next one has the other sign.
+    #[serde(default)]
+    pub swashplate_velocity_input: f64,
 }
 
 impl DeviceState {
@@ -1269,6 +1273,7 @@ impl Device {
             base_work: 0.0,
             swashplate_work: 0.0,
             swashplate_acceleration: 0.0,
+            swashplate_velocity_input: w_dot,
         };
         Ok(Self {
             linear: LinearSystem::new(&params),
@@ -1382,9 +1387,13 @@ impl Device {
     /// to the new velocity; the swashplate does the impulse's work and the relative kinetic
     /// energy is booked as friction dissipation; a stick force now beyond the capacity starts
     /// a slip at the next step's start); a slip whose relative velocity the jump brought to
-    /// zero or past it sticks or slips as at that event; in switched mode the law `C = x_c'
-    /// (x_a' - x_c')` engages or releases if the jump moved it across zero and the dwell is over
-    /// (as at [`EventKind::ControlledVelocityZero`]). Returns the changes of contact state.
+    /// zero or past it sticks or slips as at that event; in switched mode, when `v_c` has the
+    /// other sign than at the last update, the law `C = x_c' (x_a' - x_c')` is applied with it
+    /// (engage if `C < 0`, release if the slip would drive the swashplate, once the dwell is
+    /// over). The law watches the swashplate's velocity only here, where it is known: a zero
+    /// crossing of its extrapolation between updates, or a velocity at rounding level about
+    /// zero, switches nothing (the relative velocity is still watched between updates).
+    /// Returns the changes of contact state.
     pub fn set_swashplate(
         &mut self,
         t: f64,
@@ -1404,9 +1413,11 @@ impl Device {
         let (w, _) = base;
         state.swashplate_work +=
             0.5 * self.params.k1 * ((x_c - w).powi(2) - (state.x_c - w).powi(2));
+        let crossed = v_c * state.swashplate_velocity_input < 0.0;
         state.x_c = x_c;
         state.v_c = v_c;
         state.swashplate_acceleration = a_c;
+        state.swashplate_velocity_input = v_c;
         let mut z = Augmented::zeros();
         state.pack_into(&mut z);
         (z[W], z[WD]) = base;
@@ -1420,7 +1431,7 @@ impl Device {
             probes: &mut self.probes,
             now: t,
         };
-        cell.on_swashplate_jump(&mut z);
+        cell.on_swashplate_jump(&mut z, crossed);
         self.state = state;
         Ok(report)
     }
@@ -1655,6 +1666,11 @@ impl Cell<'_> {
     /// Event functions watched in a contact state.
     fn watches(&self, contact: Contact) -> [Option<Watch>; 2] {
         let switched = self.p.mode == DeviceMode::Switched;
+        // An external swashplate's velocity is known at the updates, where the law sees it
+        // ([`Device::set_swashplate`]); between them it is an extrapolation, whose zero
+        // crossings (and the jumps back at the next update) would switch the contact for
+        // nothing and hold it a dwell in the wrong state.
+        let watch_controlled = switched && !self.p.external();
         let controlled = Watch {
             kind: EventKind::ControlledVelocityZero,
             f: Affine::unit(VC),
@@ -1666,14 +1682,14 @@ impl Cell<'_> {
             sigma: None,
         };
         match contact {
-            Contact::Open if switched => [Some(controlled), Some(relative)],
+            Contact::Open if switched => [watch_controlled.then_some(controlled), Some(relative)],
             Contact::Open => [None, None],
             Contact::Slipping(direction) => [
                 Some(Watch {
                     sigma: Some(direction),
                     ..relative
                 }),
-                switched.then_some(controlled),
+                watch_controlled.then_some(controlled),
             ],
             Contact::Sticking if self.p.friction_capacity.is_finite() => {
                 let force = stick_force_functional(self.p);
@@ -1787,11 +1803,12 @@ impl Cell<'_> {
     }
 
     /// The contact law after an imposed jump of an external swashplate's velocity
-    /// ([`Device::set_swashplate`]); `z` holds the state with the new velocity. It is the law
-    /// at an event: a slip whose relative velocity the jump brought to zero or past it is at
+    /// ([`Device::set_swashplate`]); `z` holds the state with the new velocity, `crossed` when
+    /// it has the other sign than the last update's. It is the law at an event: a slip whose
+    /// relative velocity the jump brought to zero or past it is at
     /// [`EventKind::RelativeVelocityZero`] (it sticks, or slips on the stick force's side), and
-    /// the switching law sees the new `x_c'` as at [`EventKind::ControlledVelocityZero`].
-    fn on_swashplate_jump(&mut self, z: &mut Augmented) {
+    /// a crossing is the switching law's [`EventKind::ControlledVelocityZero`].
+    fn on_swashplate_jump(&mut self, z: &mut Augmented, crossed: bool) {
         let p = self.p;
         // The jump is not a crossing: the law takes the new `x_c'`'s side.
         let a = SystemMatrix::zeros();
@@ -1801,7 +1818,7 @@ impl Cell<'_> {
             Contact::Slipping(direction) if (z[VA] - z[VC]) * direction <= 0.0 => {
                 self.on_event(EventKind::RelativeVelocityZero, z, &a);
             }
-            Contact::Slipping(_) | Contact::Open if p.mode == DeviceMode::Switched => {
+            Contact::Slipping(_) | Contact::Open if p.mode == DeviceMode::Switched && crossed => {
                 self.on_event(EventKind::ControlledVelocityZero, z, &a);
             }
             Contact::Slipping(_) | Contact::Open => {}
@@ -2130,6 +2147,7 @@ mod tests {
             base_work: 0.0,
             swashplate_work: 0.0,
             swashplate_acceleration: 0.0,
+            swashplate_velocity_input: 0.0,
         }
     }
 

@@ -358,7 +358,7 @@ pub struct DeviceRecord {
 
 /// Values of a [`DeviceRecord`] in [`BladeState::to_vec`], with the device force model of the
 /// tangent anchor's drive (3).
-const DEVICE_LEN: usize = 20;
+const DEVICE_LEN: usize = 21;
 
 impl DeviceRecord {
     fn to(&self, anchor_force: [f64; 3], out: &mut Vec<f64>) {
@@ -379,6 +379,7 @@ impl DeviceRecord {
             s.base_work,
             s.swashplate_work,
             s.swashplate_acceleration,
+            s.swashplate_velocity_input,
             self.grid_origin,
             self.swashplate_input[0],
             self.swashplate_input[1],
@@ -413,14 +414,15 @@ impl DeviceRecord {
             base_work: v[11],
             swashplate_work: v[12],
             swashplate_acceleration: v[13],
+            swashplate_velocity_input: v[14],
         };
         Ok((
             Self {
                 state,
-                grid_origin: v[14],
-                swashplate_input: [v[15], v[16]],
+                grid_origin: v[15],
+                swashplate_input: [v[16], v[17]],
             },
-            [v[17], v[18], v[19]],
+            [v[18], v[19], v[20]],
         ))
     }
 }
@@ -484,7 +486,7 @@ impl BladeState {
 
     /// Flat layout: `[n, t, psi, eta, theta, has_anchor, q, q', q'', a,
     /// (dt, frame(23), pitch(3), downwash, q, q', q'') if has_anchor, inflow,
-    /// (device state (14), grid origin, swashplate input (2), anchor's device force model (3)) with the device]`.
+    /// (device state (15), grid origin, swashplate input (2), anchor's device force model (3)) with the device]`.
     pub fn to_vec(&self) -> Vec<f64> {
         let n = self.q.len();
         let mut v = Vec::with_capacity(7 + 7 * n + 20);
@@ -2094,6 +2096,7 @@ impl BladeModel {
             if p.swashplate == Swashplate::External {
                 // Where the swashplate's model has it (k1 carries the static force).
                 [start.x_c, start.v_c] = inputs.swashplate;
+                start.swashplate_velocity_input = start.v_c;
             } else {
                 start.x_c = p.k1 * w / (p.k1 + p.support_stiffness);
             }

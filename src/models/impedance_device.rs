@@ -348,6 +348,7 @@ fn save_device_state(s: &DeviceState, w: &mut StateWriter) {
         s.base_work,
         s.swashplate_work,
         s.swashplate_acceleration,
+        s.swashplate_velocity_input,
     ] {
         w.f64(x);
     }
@@ -372,5 +373,6 @@ fn load_device_state(r: &mut StateReader) -> Result<DeviceState, String> {
         base_work: r.f64()?,
         swashplate_work: r.f64()?,
         swashplate_acceleration: r.f64()?,
+        swashplate_velocity_input: r.f64()?,
     })
 }

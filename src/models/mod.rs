@@ -83,6 +83,37 @@ seed's floating swashplate); both are Reals, which libcosim sets.</p>
     ],
 };
 
+/// RotorBlade preset for coupling the device to another vendor's swashplate in OSP libcosim.
+pub const ROTOR_BLADE_EXTERNAL_SWASHPLATE: Variant = Variant {
+    model_identifier: "RotorBladeExternalSwashplate",
+    model_name: "RotorBladeExternalSwashplate",
+    description: "RotorBlade preset to the articulated hub with the impedance control device in place of the pitch link and its swashplate external (swashplate.position_input, swashplate.velocity_input in, pitch_link.force out), rotor speed from the inputs and a steady start (for importers such as OSP libcosim that cannot set Enumerations)",
+    documentation: r#"
+<p>This is <code>RotorBlade</code>, the same model and binary, with other start values for the
+Enumeration parameters listed below: the articulated hub, the impedance control device in place of
+the pitch link with its swashplate in another model (<code>device.swashplate = external</code>), the
+rotor speed from the inputs and a start from the static equilibrium at that speed, with the
+swashplate where <code>swashplate.position_input</code> has it.</p>
+<p>Why: OSP libcosim (libcosimpy 0.0.6) drops every FMI 2.0 Enumeration variable when it reads a
+model description, so through it an Enumeration parameter always keeps the FMU's start value. Loading
+this FMU gives the configuration that <code>RotorBlade.fmu</code> gives with these values set by the
+importer; every other variable, and the behaviour, are RotorBlade's.</p>
+<p>Connect the swashplate model's height and rate (hub Z, up) to <code>swashplate.position_input</code>
+and <code>swashplate.velocity_input</code>, and <code>pitch_link.force</code> (the device's force on
+the swashplate, up) to its force input; set <code>rotor.omega_input</code>. The swashplate model
+holds the collective: its support must hold the pitch horn at the height of the pitch wanted, about
+<code>hub.pitch_horn_length sin(collective)</code>. The coupling is explicit: keep the
+communication step well below the swashplate's period (see documentation/rotor_blade.md).</p>
+"#,
+    starts: &[
+        ("hub.type", Item("articulated")),
+        ("device.pitch_link", Item("device")),
+        ("device.swashplate", Item("external")),
+        ("rotor.speed_mode", Item("input")),
+        ("initial.state", Item("steady")),
+    ],
+};
+
 /// Every model and variant of this binary. An error is a mistake in a variant's start values
 /// (the packaging tool and a test report it).
 pub fn all() -> Result<Vec<Entry>, String> {
@@ -90,6 +121,7 @@ pub fn all() -> Result<Vec<Entry>, String> {
         entry::<impedance_device::ImpedanceDevice>(),
         entry::<rotor_blade::RotorBlade>(),
         variant::<rotor_blade::RotorBlade>(&ROTOR_BLADE_ARTICULATED_DEVICE)?,
+        variant::<rotor_blade::RotorBlade>(&ROTOR_BLADE_EXTERNAL_SWASHPLATE)?,
     ])
 }
 

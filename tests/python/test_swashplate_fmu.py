@@ -91,11 +91,12 @@ def simulate(swashplate, model: ModelInfo, start_values: dict, **kwargs):
 
 
 def parameters(mass: float, stiffness: float, damping: float, x0: float = 0.0, v0: float = 0.0,
-               force: float = 0.0) -> dict[str, float]:
+               force: float = 0.0, rest: float = 0.0) -> dict[str, float]:
     return {
         "swashplate.mass": mass,
         "swashplate.support_stiffness": stiffness,
         "swashplate.support_damping": damping,
+        "swashplate.rest_position": rest,
         "swashplate.initial_position": x0,
         "swashplate.initial_velocity": v0,
         "pitch_link.force": force,
@@ -126,10 +127,11 @@ def expm(a: np.ndarray) -> np.ndarray:
 
 
 def matrix_exponential_solution(p: dict[str, float], times: np.ndarray) -> np.ndarray:
-    """(x, v) at each time of m x'' + c x' + k x = F, F constant: exp(A t) on the state (x, v, F)."""
+    """(x, v) at each time of m x'' + c x' + k (x - x_r) = F, F constant: exp(A t) on the state (x, v, F + k x_r)."""
     m, k, c = p["swashplate.mass"], p["swashplate.support_stiffness"], p["swashplate.support_damping"]
     a = np.array([[0.0, 1.0, 0.0], [-k / m, -c / m, 1.0 / m], [0.0, 0.0, 0.0]])
-    z0 = np.array([p["swashplate.initial_position"], p["swashplate.initial_velocity"], p["pitch_link.force"]])
+    load = p["pitch_link.force"] + k * p.get("swashplate.rest_position", 0.0)
+    z0 = np.array([p["swashplate.initial_position"], p["swashplate.initial_velocity"], load])
     return np.array([(expm(a * t) @ z0)[:2] for t in times])
 
 
@@ -157,6 +159,7 @@ def test_interface(swashplate_model: ModelInfo):
         "swashplate.mass": ("parameter", "kg"),
         "swashplate.support_stiffness": ("parameter", "N/m"),
         "swashplate.support_damping": ("parameter", "N.s/m"),
+        "swashplate.rest_position": ("parameter", "m"),
         "swashplate.initial_position": ("parameter", "m"),
         "swashplate.initial_velocity": ("parameter", "m/s"),
         "pitch_link.force": ("input", "N"),
@@ -247,7 +250,8 @@ REGIMES = {  # (mass kg, stiffness N/m, damping N s/m, communication step s)
 @pytest.mark.parametrize("regime", REGIMES)
 def test_every_damping_regime_matches_the_matrix_exponential(swashplate, regime):
     m, k, c, h = REGIMES[regime]
-    p = parameters(m, k, c, x0=1e-3, v0=-0.2, force=30.0)
+    # The spring relaxed at 2 mm (the servos' height): it moves the static deflection, not the dynamics.
+    p = parameters(m, k, c, x0=1e-3, v0=-0.2, force=30.0, rest=2e-3)
     t, out = run(swashplate(p), h, 300 if h < 1e-2 else 40)
     reference = matrix_exponential_solution(p, t)
     assert_close(f"{regime}: position", out[:, 0], reference[:, 0])
@@ -282,6 +286,7 @@ BAD_PARAMETERS = [
     ("swashplate.support_stiffness", -10.0),
     ("swashplate.support_damping", -0.5),
     ("swashplate.initial_position", math.inf),
+    ("swashplate.rest_position", math.nan),
 ]
 
 

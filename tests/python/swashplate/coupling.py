@@ -46,14 +46,16 @@ def connect_rotor_blade_to_swashplate(execution: CosimExecution, blade_index: in
     RotorBlade `pitch_link.force` -> Swashplate `pitch_link.force`; Swashplate `swashplate.position` and
     `swashplate.velocity` -> RotorBlade `swashplate.position_input` and `swashplate.velocity_input`.
 
-    The RotorBlade slave must run with `device.swashplate` = external (set it as an initial value; libcosim
-    cannot set Enumerations, see README, so this needs that mode as the FMU's default or an Integer/Boolean
-    selector). Both sides must agree on the sign: the Swashplate takes `pitch_link.force` as the force
-    of the pitch link on the swashplate, positive up (+Z), and reports its motion positive up.
+    The RotorBlade slave must run with `device.swashplate` = external: libcosim cannot set Enumerations, so
+    load dist/RotorBladeExternalSwashplate.fmu, RotorBlade preset to it (and to the articulated hub with the
+    device, the rotor speed from the inputs, a steady start). Both sides agree on the sign: the Swashplate
+    takes `pitch_link.force` as the force of the pitch link on the swashplate, positive up (+Z), and reports
+    its motion positive up (hub Z).
 
     libcosim's fixed-step algorithm passes each output to the connected inputs between steps, so each model
-    sees the other's value at the start of the step, held over it (the Swashplate integrates that exactly):
-    the coupling error is the communication step's alone.
+    sees the other's value at the start of the step, held over it (the Swashplate integrates that exactly,
+    RotorBlade holds the motion with the acceleration the velocity's change implies): the coupling error is
+    the communication step's alone, first order in it.
 
     Raises LookupError when a variable is missing (e.g. a RotorBlade without the external-swashplate
     inputs), ValueError when a variable is not a Real of the needed causality.

@@ -2,8 +2,9 @@
 
 One mass on a support spring and damper to the frame, driven by the pitch-link force (+Z up):
 
-    m x'' + c x' + k x = F        m = swashplate.mass, k = swashplate.support_stiffness,
-                                  c = swashplate.support_damping, F = pitch_link.force
+    m x'' + c x' + k (x - x_r) = F    m = swashplate.mass, k = swashplate.support_stiffness,
+                                      c = swashplate.support_damping, F = pitch_link.force,
+                                      x_r = swashplate.rest_position (where the servos hold it)
 
 F is held constant over each communication step (zero-order hold) and the step is integrated exactly
 (`propagate`), so any coupling error comes from the communication step alone, never from this model.
@@ -107,6 +108,7 @@ class Swashplate(Fmi2Slave):
         self.mass = 1.0
         self.support_stiffness = 2.0e5
         self.support_damping = 20.0
+        self.rest_position = 0.0
         self.initial_position = 0.0
         self.initial_velocity = 0.0
         self.pitch_link_force = 0.0
@@ -126,15 +128,24 @@ class Swashplate(Fmi2Slave):
             "Support spring k from the swashplate to the frame; must be >= 0 (0: no spring)", parameter, fixed, min=0.0)
         add("swashplate.support_damping", "support_damping", "N.s/m",
             "Viscous damper c beside the support spring; must be >= 0", parameter, fixed, min=0.0)
+        add("swashplate.rest_position", "rest_position", "m",
+            "Height x_r where the support spring is relaxed (+Z up; the servos' setting, e.g. for a collective)",
+            parameter, fixed)
         add("swashplate.initial_position", "initial_position", "m",
-            "Swashplate position x at the start time (+Z up, 0 with the support spring relaxed)", parameter, fixed)
+            "Swashplate position x at the start time (+Z up)", parameter, fixed)
         add("swashplate.initial_velocity", "initial_velocity", "m/s",
             "Swashplate velocity dx/dt at the start time", parameter, fixed)
         add("pitch_link.force", "pitch_link_force", "N",
             "Force of the pitch link on the swashplate (+Z up), held constant over each communication step",
             Fmi2Causality.input)
-        add("swashplate.position", "position", "m", "Swashplate position x (+Z up)", Fmi2Causality.output)
-        add("swashplate.velocity", "velocity", "m/s", "Swashplate velocity dx/dt (+Z up)", Fmi2Causality.output)
+        # Before the exit of initialization the outputs are the initial values they depend on (an importer
+        # such as libcosim passes them on to the connected inputs then).
+        for name, attribute, initial, unit, description in (
+                ("swashplate.position", "position", "initial_position", "m", "Swashplate position x (+Z up)"),
+                ("swashplate.velocity", "velocity", "initial_velocity", "m/s", "Swashplate velocity dx/dt (+Z up)")):
+            self.register_variable(SwashplateReal(
+                name, unit, causality=Fmi2Causality.output, description=description,
+                getter=lambda a=attribute, i=initial: getattr(self, a if self.frozen is not None else i)))
 
     def parameter_errors(self) -> list[str]:
         """Why the parameters are not physical (empty when they are)."""
@@ -143,6 +154,7 @@ class Swashplate(Fmi2Slave):
             ("swashplate.mass", self.mass, "kg", "> 0", lambda q: q > 0.0),
             ("swashplate.support_stiffness", self.support_stiffness, "N/m", ">= 0", lambda q: q >= 0.0),
             ("swashplate.support_damping", self.support_damping, "N.s/m", ">= 0", lambda q: q >= 0.0),
+            ("swashplate.rest_position", self.rest_position, "m", "finite", lambda q: True),
             ("swashplate.initial_position", self.initial_position, "m", "finite", lambda q: True),
             ("swashplate.initial_velocity", self.initial_velocity, "m/s", "finite", lambda q: True),
         ):
@@ -170,6 +182,7 @@ class Swashplate(Fmi2Slave):
             return
         # Fixed parameters: read once here, so a (forbidden) later change cannot reach the physics.
         self.frozen = (self.mass, self.support_stiffness, self.support_damping)
+        self.rest = self.rest_position
         self.position, self.velocity = self.initial_position, self.initial_velocity
 
     def do_step(self, current_time: float, step_size: float) -> bool:
@@ -182,8 +195,10 @@ class Swashplate(Fmi2Slave):
         if not math.isfinite(self.pitch_link_force):
             return self.refuse(f"pitch_link.force = {self.pitch_link_force!r} N is not finite: step refused")
         try:
-            position, velocity = propagate(self.position, self.velocity, self.pitch_link_force, *self.frozen,
-                                           step_size)
+            # The same motion about the spring's rest (no spring: the rest drops out).
+            position, velocity = propagate(self.position - self.rest, self.velocity, self.pitch_link_force,
+                                           *self.frozen, step_size)
+            position += self.rest
         except ArithmeticError as error:  # an exception would be fmi2Fatal (see refuse)
             return self.refuse(f"the step from t = {current_time!r} s failed: {error}")
         if not (math.isfinite(position) and math.isfinite(velocity)):
