@@ -522,3 +522,77 @@ fn external_swashplate_gives_the_internal_one_within_the_coupling_error() {
         assert!(z < 0.08 && pitch < 0.015, "{mode:?}");
     }
 }
+
+/// FMU get/set state with an external swashplate: the imposed motion, its acceleration
+/// estimate and the last input travel in the flat vector, so a restored model continues bit
+/// for bit under the same inputs.
+#[test]
+fn external_swashplate_state_round_trip_is_bit_exact() {
+    let make = || {
+        let mut m = external_swashplate_case(DeviceMode::Switched, Swashplate::External);
+        let mut inputs = hover(206.0);
+        inputs.swashplate = [0.01, 0.0];
+        m.initialize_steady(0.0, &inputs).unwrap();
+        (m, inputs)
+    };
+    let drive = |m: &mut BladeModel, inputs: &mut BladeInputs, steps: usize| {
+        for _ in 0..steps {
+            let t = m.state().time;
+            inputs.swashplate = [
+                0.01 + 2e-5 * (1236.0 * t).sin(),
+                2e-5 * 1236.0 * (1236.0 * t).cos(),
+            ];
+            m.step(t, 2.5e-4, inputs).unwrap();
+        }
+    };
+    let (mut m, mut inputs) = make();
+    drive(&mut m, &mut inputs, 80);
+    let saved = m.state().to_vec();
+    let saved_inputs = inputs;
+    drive(&mut m, &mut inputs, 80);
+    let first = m.state().clone();
+    let record = first.device.expect("the device");
+    assert!(record.state.swashplate_acceleration != 0.0 && record.state.swashplate_work != 0.0);
+    let (mut other, _) = make();
+    other.set_inputs(saved_inputs);
+    other.restore_controls(m.controls()).unwrap();
+    other
+        .set_state(BladeState::from_slice(&saved, other.dof_count()).unwrap())
+        .unwrap();
+    let mut inputs = saved_inputs;
+    drive(&mut other, &mut inputs, 80);
+    assert_eq!(&first, other.state());
+}
+
+/// The linearization holds the device as its static stiffness on the horn tip: with very stiff
+/// springs on a very stiff support the lowest modes are the rigid link's (within 0.5%: the
+/// springs' compliance, 1e8 N/m in series, against the link's constraint), and without it the
+/// root pitch was free, a spurious lightly damped mode at 1/rev (the propeller moment's).
+#[test]
+fn modes_with_a_stiff_device_are_the_rigid_links() {
+    let aero = AeroConfig {
+        enabled: true,
+        ..AeroConfig::default()
+    };
+    let stiff = DeviceParameters {
+        k1: 1e8,
+        support_stiffness: 1e8,
+        ..DeviceParameters::default()
+    };
+    let rigid = BladeModel::with_aero(articulated(8, PitchRestraint::Rigid), aero)
+        .unwrap()
+        .modes_at(206.0, 0.1, 5)
+        .unwrap();
+    let device = BladeModel::with_aero(articulated(8, PitchRestraint::Device(stiff)), aero)
+        .unwrap()
+        .modes_at(206.0, 0.1, 5)
+        .unwrap();
+    for (r, d) in rigid.iter().zip(&device) {
+        println!(
+            "rigid {:?} {:.3} Hz (zeta {:.4}), device {:?} {:.3} Hz (zeta {:.4})",
+            r.kind, r.frequency_hz, r.damping_ratio, d.kind, d.frequency_hz, d.damping_ratio
+        );
+        assert_eq!(r.kind, d.kind);
+        assert!((d.frequency_hz / r.frequency_hz - 1.0).abs() < 5e-3);
+    }
+}

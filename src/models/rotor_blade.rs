@@ -1464,13 +1464,13 @@ impl Model for RotorBlade {
         loads.station_flap.copy_from_slice(&r.f64s(STATION_COUNT)?);
         loads.station_lag.copy_from_slice(&r.f64s(STATION_COUNT)?);
         loads.station_pitch.copy_from_slice(&r.f64s(STATION_COUNT)?);
+        let swashplate = r.f64s(2)?;
         let c = r.f64s(3)?;
         let n = r.u32()? as usize;
         let flat = r.f64s(n)?;
         let state =
             BladeState::from_slice(&flat, model.blade.dof_count()).map_err(|e| e.to_string())?;
         model.blade.set_state(state).map_err(|e| e.to_string())?;
-        let swashplate = r.f64s(2)?;
         model.blade.set_inputs(BladeInputs {
             rotor,
             pitch: [p[0], p[1], p[2]],
