@@ -95,9 +95,13 @@ impl BladeModel {
         let st = &self.structure;
         let n = st.ndof;
         let pitch = [self.inputs.pitch[0] + collective, 0.0, 0.0];
+        // The device in place of the link stands as its static stiffness on the horn tip (its
+        // masses left out): without it the root pitch would be free, a spurious mode at 1/rev.
+        let device_force = st.device_static_force(self.inputs.swashplate[0]);
         let drive_at = |downwash: f64| {
             let mut d = st.drive(0.0, omega, 0.0, pitch);
             d.downwash = downwash;
+            d.device_force = device_force;
             d
         };
         let mut f_ext = vec![0.0; n];
