@@ -4,15 +4,23 @@ in its place (unlocked, locked, switched), side by side, through dist/RotorBlade
 
 Case: 206 rad/s (rotor.speed_mode = input) from the steady hover (initial.state = steady) at 0.1 rad collective,
 4 blades' inflow, lag hinge spring 50 N m/rad and damper 5 N m s/rad; an N/rev flap load aero.hh_amplitude
-(x/R)^2 cos(N psi) (default 2000 N/m at 4/rev, 131 Hz) stands for the vibratory airloads. The device has the
-defaults of the ImpedanceDevice FMU but a friction capacity of 2 N (the horn tip moves some 10-100 um here, not
-the 1 mm the defaults were chosen for: from 2.5 N up the locked contact no longer slips) and a support spring of 2.75e5 N/m with 20 N s/m from the swashplate to
-the frame (the servos; without it the swashplate floats and the blade cannot hold its collective), which puts
-the unlocked swashplate's resonance at sqrt((k1 + k_s) / m_c) / (2 pi) = 100 Hz, below the 4/rev excitation.
+(x/R)^2 cos(N psi) (default 2000 N/m at 6/rev, 197 Hz) stands for the vibratory airloads. The device has the
+defaults of the ImpedanceDevice FMU but a friction capacity of 2.5 N (the horn tip moves some 10-20 um here, not
+the 1 mm the defaults were chosen for) and a support spring of 1e6 N/m with 20 N s/m from the swashplate to the
+frame (the servos; without it the swashplate floats and the blade cannot hold its collective). The 6/rev
+excitation then lies between the device's two passive resonances: the swashplate alone on k1 + k_s,
+sqrt((k1 + k_s) / m_c) / (2 pi) = 168 Hz, and the locked pair on k1 + k2 + k_s, 259 Hz.
 
-solver.step and the communication step are 0.25 ms: at the default 1 ms the 4/rev load (omega h = 0.82) is
-resolved too coarsely for its N/rev loads (12% off for the rigid link), and the switched device's response
-changes with the step.
+Why the switched device wins here: unlocked, the swashplate is just above its resonance and swings against the
+horn; locked, the 2.5 N contact cannot hold the pair and slips all the time, a Coulomb damper whose friction
+opposes the swashplate's velocity only part of the time and drives it the rest; switched, the state-switch law
+engages exactly while friction opposes the swashplate's velocity (about half the time, twice a cycle), a
+skyhook-like friction damper with the actuating mass as the reaction, so the swashplate's N/rev motion and the
+servo load are about halved, with less friction energy than locked. With a capacity from about 6 N up the
+switched contact sticks at its first engagement and stays locked: switched then equals a holding locked device.
+
+solver.step and the communication step are 0.125 ms: the 6/rev load at 0.25 ms (omega h = 0.31) is resolved a
+few per cent low in every mode, at 1 ms badly.
 
 What is compared, over whole revolutions after --settle seconds, by a least-squares fit of cos, sin and a constant
 at the excitation harmonic (over whole periods of uniform samples it is the discrete Fourier coefficient):
@@ -24,8 +32,8 @@ at the excitation harmonic (over whole periods of uniform samples it is the disc
 Writes, under results/ (or --output-dir): device_hover.csv (one row per mode), device_hover_time.csv (the last
 revolutions of every mode), device_hover.png (time histories side by side and the N/rev amplitudes).
 
-  python examples/device_hover.py                       # 1 s per mode, about 10 s in all
-  python examples/device_hover.py --harmonic 3 --amplitude 1000 --set device.friction_capacity=20
+  python examples/device_hover.py                       # 1 s per mode, about 20 s in all
+  python examples/device_hover.py --harmonic 4 --set device.support_stiffness=2.75e5 --set device.friction_capacity=2
 """
 
 from __future__ import annotations
@@ -51,10 +59,12 @@ COLLECTIVE = 0.1  # rad
 MODES = ["rigid", "unlocked", "locked", "switched"]
 SERIES = ["rotor.azimuth", "pitch_link.force", "swashplate.position", "swashplate.velocity", "root.pitch",
           "hinge.flap", "pitch_horn.displacement", "device.friction_dissipated_energy", "device.engaged"]
-CASE = {"device.friction_capacity": 2.0, "device.support_stiffness": 2.75e5, "device.support_damping": 20.0,
-        "hub.lag_hinge_stiffness": 50.0, "hub.lag_damper": 5.0, "rotor.blade_count": 4,
-        # 0.25 ms: the 4/rev load (131 Hz) at 1 ms (omega h = 0.82) moves the N/rev loads by 12%.
-        "solver.step": 2.5e-4}
+CASE = {"device.friction_capacity": 2.5, "device.support_stiffness": 1e6, "device.support_damping": 20.0,
+        "hub.lag_hinge_stiffness": 50.0, "hub.lag_damper": 5.0, "rotor.blade_count": 4}
+HARMONIC = 6
+AMPLITUDE = 2000.0  # N/m at the tip
+# 0.125 ms: at 0.25 ms (omega h = 0.31 at 6/rev) the N/rev loads come out a few per cent low.
+STEP = 1.25e-4
 
 
 def start_values(model: Model, mode: str, harmonic: int, amplitude: float, extra: dict) -> dict:
@@ -142,6 +152,27 @@ def metrics(s: dict, servo: np.ndarray, mode: str, settle: float, harmonic: int)
     }
 
 
+def compare_modes(fmu_path: Path, model: Model, harmonic: int, amplitude: float, extra: dict, stop: float,
+                  settle: float, step: float, modes=MODES) -> tuple[list[dict], dict]:
+    """Runs every mode at `step` (communication step and solver.step, unless `extra` sets solver.step) and
+    returns the rows of metrics() and {mode: (samples, servo load)}; prints a line per mode."""
+    rows, runs = [], {}
+    for mode in modes:
+        values = start_values(model, mode, harmonic, amplitude, {"solver.step": step, **extra})
+        wall = time.perf_counter()
+        s = simulate(fmu_path, model, values, stop, step)
+        wall = time.perf_counter() - wall
+        servo = servo_load(s, values, model, mode)
+        row = metrics(s, servo, mode, settle, harmonic)
+        rows.append(row)
+        runs[mode] = (s, servo)
+        print(f"{mode:9s} N/rev servo load {row['servo_load_n']:8.4f} N, root pitch {row['root_pitch_rad']:.3e} rad, "
+              f"flap {row['flap_rad']:.3e} rad, horn {row['horn_m']:.3e} m, mean pitch "
+              f"{row['mean_root_pitch_rad']:.4f} rad, friction {row['friction_energy_per_rev_j']:.2e} J/rev, "
+              f"engaged {row['engaged_fraction']:.2f} ({stop / wall:.1f}x real time)", flush=True)
+    return rows, runs
+
+
 def figure(path: Path, runs: dict, rows: list[dict], caption: str, zoom: float) -> None:
     # matplotlib here, not at the top: the sweep's Dask workers import this module's case helpers without it.
     import matplotlib
@@ -196,9 +227,9 @@ def main(argv=None) -> int:
     parser.add_argument("--output-dir", type=Path, default=ROOT / "results")
     parser.add_argument("--stop-time", type=float, default=1.0, help="s per mode")
     parser.add_argument("--settle", type=float, default=0.5, help="s before the fit window")
-    parser.add_argument("--step", type=float, default=2.5e-4, help="communication step, s (= solver.step)")
-    parser.add_argument("--harmonic", type=int, default=4, help="N of the N/rev load")
-    parser.add_argument("--amplitude", type=float, default=2000.0, help="aero.hh_amplitude, N/m at the tip")
+    parser.add_argument("--step", type=float, default=STEP, help="communication step and solver.step, s")
+    parser.add_argument("--harmonic", type=int, default=HARMONIC, help="N of the N/rev load")
+    parser.add_argument("--amplitude", type=float, default=AMPLITUDE, help="aero.hh_amplitude, N/m at the tip")
     parser.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                         help="a start value for every mode (repeatable), e.g. device.friction_capacity=20")
     args = parser.parse_args(argv)
@@ -206,21 +237,8 @@ def main(argv=None) -> int:
         sys.exit("--settle must be shorter than --stop-time")
     model = load_model(args.fmu)
     extra = parse_sets(args.set, model)
-
-    rows, runs = [], {}
-    for mode in MODES:
-        values = start_values(model, mode, args.harmonic, args.amplitude, extra)
-        wall = time.perf_counter()
-        s = simulate(args.fmu, model, values, args.stop_time, args.step)
-        wall = time.perf_counter() - wall
-        servo = servo_load(s, values, model, mode)
-        row = metrics(s, servo, mode, args.settle, args.harmonic)
-        rows.append(row)
-        runs[mode] = (s, servo)
-        print(f"{mode:9s} N/rev servo load {row['servo_load_n']:8.4f} N, root pitch {row['root_pitch_rad']:.3e} rad, "
-              f"flap {row['flap_rad']:.3e} rad, horn {row['horn_m']:.3e} m, mean pitch "
-              f"{row['mean_root_pitch_rad']:.4f} rad, friction {row['friction_energy_per_rev_j']:.2e} J/rev, "
-              f"engaged {row['engaged_fraction']:.2f} ({args.stop_time / wall:.1f}x real time)", flush=True)
+    rows, runs = compare_modes(args.fmu, model, args.harmonic, args.amplitude, extra, args.stop_time, args.settle,
+                               args.step)
 
     out = args.output_dir
     out.mkdir(parents=True, exist_ok=True)
@@ -236,11 +254,13 @@ def main(argv=None) -> int:
             for i in range(len(s["time"])):
                 w.writerow([mode, f"{s['time'][i]:.6f}", f"{servo[i]:.8g}"] + [f"{s[n][i]:.8g}" for n in SERIES])
     print(f"wrote {out / 'device_hover_time.csv'}")
+    case = {**CASE, **extra}
     caption = (f"206 rad/s, collective {COLLECTIVE} rad, {args.harmonic}/rev flap load {args.amplitude:g} N/m "
-               f"(x/R)^2; device: friction capacity {CASE['device.friction_capacity']:g} N, support "
-               f"{CASE['device.support_stiffness']:g} N/m")
-    if extra:
-        caption += "; " + ", ".join(f"{k} = {v}" for k, v in extra.items())
+               f"(x/R)^2, {args.step * 1e3:g} ms steps; device: friction capacity "
+               f"{case['device.friction_capacity']:g} N, support {case['device.support_stiffness']:g} N/m")
+    others = {k: v for k, v in extra.items() if k not in ("device.friction_capacity", "device.support_stiffness")}
+    if others:
+        caption += "; " + ", ".join(f"{k} = {v}" for k, v in others.items())
     figure(out / "device_hover.png", runs, rows, caption, zoom=4 * 2 * math.pi / OMEGA)
     return 0
 

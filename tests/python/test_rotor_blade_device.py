@@ -146,3 +146,28 @@ def test_a_chattering_switched_device_does_not_fail_the_step(rotor_fmu):
     assert all(np.all(np.isfinite(v)) for v in s.values())
     assert s["time"][-1] == pytest.approx(1.0)
     assert s["device.friction_dissipated_energy"][-1] > 0.0, "the contact should slip and dissipate"
+
+
+def test_the_switched_device_transmits_the_least_n_rev_load_to_the_servos(rotor_fmu):
+    """The issue's claim, at examples/device_hover.py's condition (the seed's hover, 206 rad/s and 0.1 rad
+    collective, a 6/rev flap load of 2000 N/m (x/R)^2; the device on a 1e6 N/m support with a 2.5 N friction
+    capacity; 0.125 ms steps; the fit over whole revolutions from 0.5 to 1 s): the switched device's N/rev servo
+    load is below the rigid link's and both passive modes' by a margin. Measured 50.4% below the best other
+    mode (unlocked): 3.33 N against 6.72 (unlocked), 7.37 (locked), 8.97 N (rigid). It stayed 42-53% when the
+    friction capacity went x0.8 or x1.25, the step 0.25 or 0.0625 ms, the window 0.8-1.5 s, or the load's phase
+    0-4.5 rad (README). Asserted: at least 30% below, and friction energy dissipated in switched mode."""
+    import sys
+
+    sys.path.insert(0, str(ROOT / "examples"))
+    import device_hover
+
+    model = device_hover.Model(rotor_fmu)
+    rows, _ = device_hover.compare_modes(rotor_fmu, model, device_hover.HARMONIC, device_hover.AMPLITUDE, {},
+                                         1.0, 0.5, device_hover.STEP)
+    load = {r["mode"]: r["servo_load_n"] for r in rows}
+    best_other = min(load[m] for m in ("rigid", "unlocked", "locked"))
+    print(f"N/rev servo loads {load}; switched {1 - load['switched'] / best_other:.1%} below the best other")
+    assert load["switched"] <= 0.7 * best_other
+    switched = next(r for r in rows if r["mode"] == "switched")
+    assert switched["friction_energy_per_rev_j"] > 0.0
+    assert 0.0 < switched["engaged_fraction"] < 1.0, "the law must switch the contact"

@@ -286,7 +286,7 @@ BAD_PARAMETERS = [
     ("swashplate.support_stiffness", -10.0),
     ("swashplate.support_damping", -0.5),
     ("swashplate.initial_position", math.inf),
-    ("swashplate.rest_position", math.nan),
+    ("swashplate.rest_position", -math.inf),
 ]
 
 
