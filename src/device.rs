@@ -2932,13 +2932,9 @@ mod tests {
         assert!(d.take_events().is_empty());
     }
 
-    /// An unlocked device's actuating mass does not feel the swashplate: moving an external
-    /// swashplate as the internal one moves leaves it where the internal device has it, to
-    /// rounding, while the swashplate's position is replaced at every point.
-    #[test]
-    fn unlocked_actuating_mass_ignores_an_external_swashplate() {
+    /// The default device on a 2e5 N/m, 20 N s/m support, and a 1 mm base motion at 180 Hz.
+    fn supported_at_180_hz() -> (DeviceParameters, Harmonic) {
         let p = DeviceParameters {
-            mode: DeviceMode::Unlocked,
             support_stiffness: 2e5,
             support_damping: 20.0,
             ..DeviceParameters::default()
@@ -2946,6 +2942,19 @@ mod tests {
         let base = Harmonic {
             amplitude: AMPLITUDE,
             frequency: 180.0,
+        };
+        (p, base)
+    }
+
+    /// An unlocked device's actuating mass does not feel the swashplate: moving an external
+    /// swashplate as the internal one moves leaves it where the internal device has it, to
+    /// rounding, while the swashplate's position is replaced at every point.
+    #[test]
+    fn unlocked_actuating_mass_ignores_an_external_swashplate() {
+        let (supported, base) = supported_at_180_hz();
+        let p = DeviceParameters {
+            mode: DeviceMode::Unlocked,
+            ..supported
         };
         let external = DeviceParameters {
             swashplate: Swashplate::External,
@@ -3031,15 +3040,7 @@ mod tests {
     /// (the FMU tests compare its harmonic response instead).
     #[test]
     fn external_swashplate_co_simulation_converges_to_the_internal_one() {
-        let supported = DeviceParameters {
-            support_stiffness: 2e5,
-            support_damping: 20.0,
-            ..DeviceParameters::default()
-        };
-        let base = Harmonic {
-            amplitude: AMPLITUDE,
-            frequency: 180.0,
-        };
+        let (supported, base) = supported_at_180_hz();
         let steps = [1e-4, 5e-5, 2.5e-5, 1.25e-5];
         for (name, mode) in [
             ("unlocked", DeviceMode::Unlocked),

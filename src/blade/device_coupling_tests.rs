@@ -72,20 +72,25 @@ fn switched_case() -> (BladeModel, BladeInputs, DeviceParameters) {
         friction_capacity: 1.0,
         ..DeviceParameters::default()
     };
-    let cfg = articulated(8, PitchRestraint::Device(params));
     let aero = AeroConfig {
         enabled: true,
         ..AeroConfig::default()
     };
+    let mut m = at_collective(articulated(8, PitchRestraint::Device(params)), aero);
+    let inputs = hover(206.0);
+    m.initialize_steady(0.0, &inputs).unwrap();
+    (m, inputs, params)
+}
+
+/// The model of `cfg` with the aerodynamics `aero` at 0.1 rad collective.
+fn at_collective(cfg: BladeConfig, aero: AeroConfig) -> BladeModel {
     let mut m = BladeModel::with_aero(cfg, aero).unwrap();
     m.set_controls(PitchControls {
         collective: 0.1,
         ..PitchControls::default()
     })
     .unwrap();
-    let inputs = hover(206.0);
-    m.initialize_steady(0.0, &inputs).unwrap();
-    (m, inputs, params)
+    m
 }
 
 /// One coupled step's record: time, horn tip height and rate, and the device's outputs.
@@ -416,13 +421,7 @@ fn external_swashplate_case(mode: DeviceMode, swashplate: Swashplate) -> BladeMo
         hh_harmonic: 6,
         ..AeroConfig::default()
     };
-    let mut m = BladeModel::with_aero(cfg, aero).unwrap();
-    m.set_controls(PitchControls {
-        collective: 0.1,
-        ..PitchControls::default()
-    })
-    .unwrap();
-    m
+    at_collective(cfg, aero)
 }
 
 /// The blade on the device with an external swashplate, coupled to a swashplate integrated

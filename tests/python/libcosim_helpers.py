@@ -31,3 +31,19 @@ def recorded(observer, index: int, model: ModelInfo, names, n_steps: int) -> dic
         out[name] = np.array(values, dtype=float)
         out["time"] = np.array(times, dtype=np.int64) / 1e9
     return out
+
+
+def set_initial_values(execution, index: int, model: ModelInfo, values: dict) -> None:
+    """Set each Real, Integer or Boolean of `values` (by name) as an initial value of a slave; libcosim cannot
+    set Enumerations (it drops them), so asking for one fails."""
+    for name, value in values.items():
+        vr, kind = model.vr(name), model.type(name)
+        if kind == "Real":
+            ok = execution.real_initial_value(slave_index=index, variable_reference=vr, value=float(value))
+        elif kind == "Integer":
+            ok = execution.integer_initial_value(slave_index=index, variable_reference=vr, value=int(value))
+        elif kind == "Boolean":
+            ok = execution.boolean_initial_value(slave_index=index, variable_reference=vr, value=bool(value))
+        else:
+            raise AssertionError(f"libcosim cannot set {name} ({kind})")
+        assert ok, f"libcosim refused the initial value {name} = {value}"

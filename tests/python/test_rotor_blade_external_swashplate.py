@@ -46,7 +46,7 @@ from libcosimpy.CosimObserver import CosimObserver
 from libcosimpy.CosimSlave import CosimLocalSlave
 
 from conftest import DIST, ModelInfo, all_finite
-from libcosim_helpers import record, recorded
+from libcosim_helpers import record, recorded, set_initial_values
 from swashplate.coupling import connect_rotor_blade_to_swashplate
 from test_rotor_blade_fmpy import rotor_fmu, rotor_model  # noqa: F401 (fixtures)
 from test_swashplate_fmu import swashplate_fmu, swashplate_model  # noqa: F401 (fixtures)
@@ -177,16 +177,8 @@ def run_in_libcosim(variant_model: ModelInfo, swashplate_model: ModelInfo, swash
     connect_rotor_blade_to_swashplate(execution, blade, plate)
     # The swashplate's start for the steady start (libcosim also passes it on during initialization).
     blade_values = {**CASE, "swashplate.position_input": start, "swashplate.velocity_input": 0.0}
-    for index, model, values in [(blade, variant_model, blade_values), (plate, swashplate_model, swashplate)]:
-        for name, value in values.items():
-            vr, kind = model.vr(name), model.type(name)
-            if kind == "Real":
-                ok = execution.real_initial_value(slave_index=index, variable_reference=vr, value=float(value))
-            elif kind == "Integer":
-                ok = execution.integer_initial_value(slave_index=index, variable_reference=vr, value=int(value))
-            else:
-                ok = execution.boolean_initial_value(slave_index=index, variable_reference=vr, value=bool(value))
-            assert ok, f"libcosim refused {name} = {value}"
+    set_initial_values(execution, blade, variant_model, blade_values)
+    set_initial_values(execution, plate, swashplate_model, swashplate)
     observer = CosimObserver.create_time_series(buffer_size=n_steps + 16)
     execution.add_observer(observer=observer)
     record(observer, blade, variant_model, ["root.pitch", "pitch_link.force"])

@@ -26,7 +26,7 @@ from libcosimpy.CosimObserver import CosimObserver
 from libcosimpy.CosimSlave import CosimLocalSlave
 
 from conftest import ModelInfo, all_finite
-from libcosim_helpers import libcosim_step_times, record, recorded
+from libcosim_helpers import libcosim_step_times, record, recorded, set_initial_values
 from test_rotor_blade_fmpy import rotor, rotor_fmu, rotor_model, rotor_simulate  # noqa: F401 (fixtures)
 
 RECORDED = [
@@ -47,15 +47,7 @@ def run_in_libcosim(model: ModelInfo, start_values: dict, step_ns: int, n_steps:
     local_slave = CosimLocalSlave(fmu_path=str(model.path), instance_name="blade")  # kept alive until the end
     index = execution.add_local_slave(local_slave=local_slave)
     assert index >= 0, "libcosim could not add the FMU as a slave"
-    for name, value in start_values.items():
-        vr, kind = model.vr(name), model.type(name)
-        if kind == "Real":
-            ok = execution.real_initial_value(slave_index=index, variable_reference=vr, value=float(value))
-        elif kind == "Integer":
-            ok = execution.integer_initial_value(slave_index=index, variable_reference=vr, value=int(value))
-        else:
-            raise AssertionError(f"libcosim cannot set {name} ({kind})")
-        assert ok, f"libcosim refused the initial value {name} = {value}"
+    set_initial_values(execution, index, model, start_values)
 
     # The default time-series buffer keeps only the last 10 000 samples.
     observer = CosimObserver.create_time_series(buffer_size=n_steps + 16)

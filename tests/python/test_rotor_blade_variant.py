@@ -31,7 +31,7 @@ from libcosimpy.CosimObserver import CosimObserver
 from libcosimpy.CosimSlave import CosimLocalSlave
 
 from conftest import DIST, ModelInfo, all_finite
-from libcosim_helpers import libcosim_step_times, record, recorded
+from libcosim_helpers import libcosim_step_times, record, recorded, set_initial_values
 from test_rotor_blade_fmpy import rotor_fmu, rotor_model  # noqa: F401 (fixtures)
 
 VARIANT = "RotorBladeArticulatedDevice"
@@ -140,15 +140,7 @@ def test_libcosim_runs_the_variant_as_fmpy_does(slave, variant_model):
     assert index >= 0, f"libcosim could not load {VARIANT}.fmu"
     seen = {v.name.decode() for v in execution.slave_variables(index)}
     assert not seen & set(PRESETS), "libcosim lists Enumerations now: the variant may no longer be needed"
-    for name, value in CASE.items():
-        vr, kind = variant_model.vr(name), variant_model.type(name)
-        if kind == "Real":
-            ok = execution.real_initial_value(slave_index=index, variable_reference=vr, value=float(value))
-        elif kind == "Integer":
-            ok = execution.integer_initial_value(slave_index=index, variable_reference=vr, value=int(value))
-        else:
-            ok = execution.boolean_initial_value(slave_index=index, variable_reference=vr, value=bool(value))
-        assert ok, f"libcosim refused the initial value {name} = {value}"
+    set_initial_values(execution, index, variant_model, CASE)
     observer = CosimObserver.create_time_series(buffer_size=N_STEPS + 16)
     execution.add_observer(observer=observer)
     record(observer, index, variant_model, RECORDED)
