@@ -89,8 +89,8 @@ Blade backend (what each number in transmissibility_sweep_blade.csv means):
   load / root pitching load: 1.004 for the rigid link (the rest: the root's pitch inertia and geometry).
 - swashplate_amplitude_m, pitch_horn_amplitude_m (swashplate.position, pitch_horn.displacement) and
   motion_ratio = their ratio |X_c / W_bl|; the rigid link holds the horn tip still (both ~0), so its
-  motion_ratio is nan. steady_state_drift: of the servo load, as for the device. steady_state as for the
-  device, `rigid` for the rigid link; friction_energy_per_rev_j and dissipated_energy_per_rev_j per
+  motion_ratio is nan. steady_state_drift: of the servo load, over halves of whole revolutions (the loads
+  carry every rotor harmonic). steady_state as for the device, `rigid` for the rigid link; friction_energy_per_rev_j and dissipated_energy_per_rev_j per
   revolution. lag_mode_frequency_hz, lag_mode_damping_ratio: the mode the settling came from.
 
 Writes under results/ (or --out):
@@ -489,15 +489,23 @@ def steady_state_metrics(window: Window, omega: float, p: dict) -> dict:
     }
 
 
-def half_drift(window: Window, y: np.ndarray, omega: float, whole: HarmonicFit) -> float:
-    """|A_2 - A_1| / A: the fundamental of y fitted over the first and over the last half of the window
-    (periods // 2 periods each) against the whole window's A; ~0 once the response has settled."""
-    half = (window.periods // 2) * window.samples_per_period
+def half_drift(window: Window, y: np.ndarray, omega: float, whole: HarmonicFit,
+               half_periods: int | None = None) -> float:
+    """|A_2 - A_1| / A: the fundamental of y fitted over the first and over the last `half_periods` periods of
+    the window (default periods // 2) against the whole window's A; ~0 once the response has settled."""
+    half = (window.periods // 2 if half_periods is None else half_periods) * window.samples_per_period
     n_fit = len(window.time) - 1
     t = window.time
     first = harmonic_fit(t[:half], y[:half], omega)
     last = harmonic_fit(t[n_fit - half:n_fit], y[n_fit - half:n_fit], omega)
     return abs(last.amplitude - first.amplitude) / max(whole.amplitude, 1e-300)
+
+
+def half_revolutions(window: Window, revolutions: int) -> int | None:
+    """The excitation periods in half the window's whole revolutions (None, half the periods, for one)."""
+    if revolutions < 2:
+        return None
+    return (revolutions // 2) * (window.periods // revolutions)
 
 
 def contact_metrics(window: Window, cycles: int, per: str) -> dict:
@@ -551,7 +559,9 @@ def blade_metrics(window: Window, servo_load: np.ndarray, root_torque: np.ndarra
         # The rigid link holds the horn tip where the swashplate puts it: both stand still, no ratio.
         "motion_ratio": math.nan if mode == "rigid" else xc.amplitude / w.amplitude,
         "servo_load_fit_residual": servo.residual,
-        "steady_state_drift": half_drift(window, servo_load, omega, servo),
+        # Halves of whole revolutions: the blade's loads carry every harmonic of the rotor (1/rev, the lag
+        # mode's), which a fit over part of a revolution would take for a drift of the N/rev one.
+        "steady_state_drift": half_drift(window, servo_load, omega, servo, half_revolutions(window, revolutions)),
         **contact,
     }
 
