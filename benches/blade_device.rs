@@ -9,7 +9,7 @@
 
 mod common;
 
-use std::time::Instant;
+use common::median_us;
 
 use rotorblade::fmi::instance::Component;
 use rotorblade::fmi::logging::Logger;
@@ -104,17 +104,7 @@ fn per_step(
     for _ in 0..settle {
         step(c);
     }
-    let mut samples: Vec<f64> = (0..reps)
-        .map(|_| {
-            let clock = Instant::now();
-            for _ in 0..n {
-                step(c);
-            }
-            clock.elapsed().as_secs_f64() * 1e6 / n as f64
-        })
-        .collect();
-    samples.sort_by(f64::total_cmp);
-    samples[reps / 2]
+    median_us(reps, n, |_| step(c))
 }
 
 fn main() {

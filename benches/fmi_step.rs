@@ -6,8 +6,9 @@
 
 mod common;
 
+use common::median_us;
+
 use std::hint::black_box;
-use std::time::Instant;
 
 use rotorblade::fmi::instance::Component;
 use rotorblade::fmi::logging::Logger;
@@ -45,21 +46,6 @@ fn instance(id: &str) -> Bench {
         outputs,
         inputs,
     }
-}
-
-/// Median over `reps` repetitions of the mean time of `n` calls, in microseconds.
-fn median_us(reps: usize, n: usize, mut f: impl FnMut(usize)) -> f64 {
-    let mut samples: Vec<f64> = (0..reps)
-        .map(|r| {
-            let t = Instant::now();
-            for i in 0..n {
-                f(r * n + i);
-            }
-            t.elapsed().as_secs_f64() * 1e6 / n as f64
-        })
-        .collect();
-    samples.sort_by(f64::total_cmp);
-    samples[reps / 2]
 }
 
 fn main() {

@@ -21,3 +21,20 @@ pub fn load_average() -> String {
         .map(|s| s.split_whitespace().take(3).collect::<Vec<_>>().join(" "))
         .unwrap_or_else(|| "unknown".into())
 }
+
+/// Median over `reps` repetitions of the mean time of `n` calls of `f` (given the call's index),
+/// in microseconds.
+#[allow(dead_code)] // not every bench uses it
+pub fn median_us(reps: usize, n: usize, mut f: impl FnMut(usize)) -> f64 {
+    let mut samples: Vec<f64> = (0..reps)
+        .map(|r| {
+            let t = std::time::Instant::now();
+            for i in 0..n {
+                f(r * n + i);
+            }
+            t.elapsed().as_secs_f64() * 1e6 / n as f64
+        })
+        .collect();
+    samples.sort_by(f64::total_cmp);
+    samples[reps / 2]
+}
