@@ -114,11 +114,49 @@ communication step well below the swashplate's period (see documentation/rotor_b
     ],
 };
 
+/// The documentation of an ImpedanceDevice variant preset to `device.mode` = `mode`.
+macro_rules! impedance_device_documentation {
+    ($mode:literal) => {
+        concat!(
+            r#"
+<p>This is <code>ImpedanceDevice</code>, the same model and binary, with <code>device.mode = "#,
+            $mode,
+            r#"</code> as its start value instead of <code>switched</code>.</p>
+<p>Why: OSP libcosim (libcosimpy 0.0.6) drops every FMI 2.0 Enumeration variable when it reads a
+model description, so through it <code>ImpedanceDevice.fmu</code> always runs switched (and with
+its built-in harmonic excitation, <code>excitation.mode = harmonic</code>: set
+<code>excitation.amplitude</code> and <code>excitation.frequency</code>). Every other variable, and
+the behaviour, are ImpedanceDevice's.</p>
+"#
+        )
+    };
+}
+
+/// ImpedanceDevice always open, for importers that cannot set `device.mode`.
+pub const IMPEDANCE_DEVICE_UNLOCKED: Variant = Variant {
+    model_identifier: "ImpedanceDeviceUnlocked",
+    model_name: "ImpedanceDeviceUnlocked",
+    description: "ImpedanceDevice preset to device.mode = unlocked (the contact always open), for importers such as OSP libcosim that cannot set Enumerations",
+    documentation: impedance_device_documentation!("unlocked"),
+    starts: &[("device.mode", Item("unlocked"))],
+};
+
+/// ImpedanceDevice always engaged, for importers that cannot set `device.mode`.
+pub const IMPEDANCE_DEVICE_LOCKED: Variant = Variant {
+    model_identifier: "ImpedanceDeviceLocked",
+    model_name: "ImpedanceDeviceLocked",
+    description: "ImpedanceDevice preset to device.mode = locked (the contact always engaged), for importers such as OSP libcosim that cannot set Enumerations",
+    documentation: impedance_device_documentation!("locked"),
+    starts: &[("device.mode", Item("locked"))],
+};
+
 /// Every model and variant of this binary. An error is a mistake in a variant's start values
 /// (the packaging tool and a test report it).
 pub fn all() -> Result<Vec<Entry>, String> {
     Ok(vec![
         entry::<impedance_device::ImpedanceDevice>(),
+        variant::<impedance_device::ImpedanceDevice>(&IMPEDANCE_DEVICE_UNLOCKED)?,
+        variant::<impedance_device::ImpedanceDevice>(&IMPEDANCE_DEVICE_LOCKED)?,
         entry::<rotor_blade::RotorBlade>(),
         variant::<rotor_blade::RotorBlade>(&ROTOR_BLADE_ARTICULATED_DEVICE)?,
         variant::<rotor_blade::RotorBlade>(&ROTOR_BLADE_EXTERNAL_SWASHPLATE)?,

@@ -13,21 +13,27 @@ which can differ by an ulp or so from fmpy's t_k = k * h. So:
 
 libcosim (libcosimc in libcosimpy 0.0.6) lists no Enumeration variable and cannot set one ("Variable with
 value reference N and type integer not found"): through it, `device.mode` and `excitation.mode` keep the
-FMU's defaults. The modes it cannot select are marked xfail with that reason.
+FMU's defaults. The modes it cannot select it gets from the variants preset to them,
+dist/ImpedanceDeviceUnlocked.fmu and dist/ImpedanceDeviceLocked.fmu (the same binary; fmpy replays the same
+variant).
 """
 
 from __future__ import annotations
 
 import math
+import shutil
+import tempfile
+from pathlib import Path
 
 import numpy as np
 import pytest
+from fmpy import extract
 from libcosimpy.CosimExecution import CosimExecution
 from libcosimpy.CosimManipulator import CosimManipulator
 from libcosimpy.CosimObserver import CosimObserver
 from libcosimpy.CosimSlave import CosimLocalSlave
 
-from conftest import ModelInfo, all_finite
+from conftest import DIST, ModelInfo, all_finite
 from libcosim_helpers import libcosim_step_times, record, recorded, set_initial_values
 
 RECORDED = [
@@ -44,6 +50,26 @@ DURATION_S = 2.0
 
 def _settable(model: ModelInfo, name: str) -> bool:
     return model.type(name) != "Enumeration"
+
+
+# The variant preset to each device.mode that is not ImpedanceDevice's default (src/models/mod.rs).
+MODE_VARIANTS = {"unlocked": "ImpedanceDeviceUnlocked", "locked": "ImpedanceDeviceLocked"}
+
+
+@pytest.fixture(scope="module")
+def mode_variants():
+    """{mode: ModelInfo} of the variants preset to the modes libcosim cannot select."""
+    models, dirs = {}, []
+    for mode, name in MODE_VARIANTS.items():
+        path = DIST / f"{name}.fmu"
+        if not path.is_file():
+            pytest.fail(f"{path} is missing: build it first with `make fmu`", pytrace=False)
+        dirs.append(Path(tempfile.mkdtemp(prefix=f"{name}_")))
+        extract(str(path), str(dirs[-1]))
+        models[mode] = ModelInfo(path, dirs[-1])
+    yield models
+    for d in dirs:
+        shutil.rmtree(d, ignore_errors=True)
 
 
 def base_motion(t, amplitude: float, omega: float):
@@ -99,7 +125,7 @@ def run_in_libcosim(sc: Scenario, step_ns: int, n_steps: int) -> dict[str, np.nd
 
 def replay_in_fmpy(slave_factory, sc: Scenario, step_ns: int, n_steps: int) -> dict[str, np.ndarray]:
     """fmpy's FMU2Slave called exactly as libcosim calls the FMU."""
-    s = slave_factory("replay")
+    s = slave_factory("replay", model=sc.model)
     s.initialize(sc.start_values)
     rows = []
     times = libcosim_step_times(step_ns, n_steps)
@@ -154,8 +180,12 @@ def test_libcosim_reads_the_model_description(impedance_model):
     assert seen == expected, "libcosim (FMI Library) reads the variables differently from fmpy"
 
 
-def _scenario(model: ModelInfo, mode: str, ratio: float) -> Scenario:
-    """Harmonic excitation at `ratio` times the unlocked resonance, in device mode `mode`."""
+def _scenario(model: ModelInfo, mode: str, ratio: float, variants: dict) -> Scenario:
+    """Harmonic excitation at `ratio` times the unlocked resonance, in device mode `mode` (from the variant preset
+    to it when libcosim cannot set it)."""
+    if not _settable(model, "device.mode") and model.start("device.mode") != model.enum_value("device.mode", mode):
+        model = variants[mode]
+        assert model.start("device.mode") == model.enum_value("device.mode", mode), model.path.name
     f = ratio * math.sqrt(model.start("device.k1") / model.start("device.controlled_mass")) / (2 * math.pi)
     start_values = {"excitation.frequency": f}
     wanted = {"device.mode": model.enum_value("device.mode", mode)}
@@ -176,19 +206,19 @@ def _scenario(model: ModelInfo, mode: str, ratio: float) -> Scenario:
 
 @pytest.mark.parametrize("ratio", [0.5, 1.0], ids=["half-resonance", "resonance"])
 @pytest.mark.parametrize("mode", ["unlocked", "locked", "switched"])
-def test_libcosim_gives_fmpys_trajectory(impedance_model, slave, simulate, mode, ratio):
+def test_libcosim_gives_fmpys_trajectory(impedance_model, mode_variants, slave, simulate, mode, ratio):
     dt = impedance_model.start("solver.step")
     step_ns = round(dt * 1e9)
     assert step_ns / 1e9 == dt, f"solver.step {dt} s is not a whole number of nanoseconds"
     n_steps = round(DURATION_S / dt)
-    sc = _scenario(impedance_model, mode, ratio)
+    sc = _scenario(impedance_model, mode, ratio, mode_variants)
 
     cosim = run_in_libcosim(sc, step_ns, n_steps)
     for name in RECORDED:
         assert all_finite(cosim[name]), name
     assert np.max(np.abs(cosim["swashplate.position"])) > 0, "the swashplate did not move in libcosim"
 
-    fmpy_sc = Scenario(impedance_model, sc.fmpy_start_values, sc.drive_inputs)
+    fmpy_sc = Scenario(sc.model, sc.fmpy_start_values, sc.drive_inputs)
     replay = replay_in_fmpy(slave, fmpy_sc, step_ns, n_steps)
     for name in RECORDED:
         if cosim[name].tobytes() != replay[name].tobytes():
