@@ -388,6 +388,76 @@ pub struct DeviceState {
 }
 
 impl DeviceState {
+    /// How many values [`to_values`](Self::to_values) gives.
+    pub const LEN: usize = 15;
+
+    /// The state as numbers in a fixed order (the flags 0 or 1, the slip direction -1, 0 or
+    /// 1), for FMU state serialization; [`from_values`](Self::from_values) reads them back.
+    pub fn to_values(&self) -> [f64; Self::LEN] {
+        let flag = |b: bool| if b { 1.0 } else { 0.0 };
+        [
+            self.x_a,
+            self.v_a,
+            self.x_c,
+            self.v_c,
+            flag(self.engaged),
+            flag(self.sticking),
+            f64::from(self.slip_direction),
+            self.time_in_contact_state,
+            self.friction_force,
+            self.friction_dissipation,
+            self.viscous_dissipation,
+            self.base_work,
+            self.swashplate_work,
+            self.swashplate_acceleration,
+            self.swashplate_velocity_input,
+        ]
+    }
+
+    /// The state [`to_values`](Self::to_values) wrote; an error names the value that cannot be
+    /// one (a flag that is not 0 or 1, a slip direction that is not -1, 0 or 1, too few values).
+    pub fn from_values(v: &[f64]) -> Result<Self, String> {
+        if v.len() < Self::LEN {
+            return Err(format!(
+                "device state: {} values, expected {}",
+                v.len(),
+                Self::LEN
+            ));
+        }
+        let flag = |x: f64| match x {
+            0.0 => Ok(false),
+            1.0 => Ok(true),
+            _ => Err(format!("device state: flag {x}, expected 0 or 1")),
+        };
+        let slip_direction = match v[6] {
+            -1.0 => -1,
+            0.0 => 0,
+            1.0 => 1,
+            x => {
+                return Err(format!(
+                    "device state: slip direction {x}, expected -1, 0 or 1"
+                ));
+            }
+        };
+        Ok(Self {
+            x_a: v[0],
+            v_a: v[1],
+            x_c: v[2],
+            v_c: v[3],
+            engaged: flag(v[4])?,
+            sticking: flag(v[5])?,
+            slip_direction,
+            time_in_contact_state: v[7],
+            friction_force: v[8],
+            friction_dissipation: v[9],
+            viscous_dissipation: v[10],
+            base_work: v[11],
+            swashplate_work: v[12],
+            swashplate_acceleration: v[13],
+            swashplate_velocity_input: v[14],
+        })
+    }
+
     /// Kinetic energy of the two masses (J; the actuating mass's alone with an external
     /// swashplate).
     pub fn kinetic_energy(&self, p: &DeviceParameters) -> f64 {

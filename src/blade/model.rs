@@ -351,79 +351,32 @@ pub struct DeviceRecord {
     pub state: DeviceState,
     /// Where the device's grid of internal steps is anchored (its start time), s.
     pub grid_origin: f64,
-    /// An external swashplate's last input: its time (s) and velocity (m/s), from which the
-    /// next step's acceleration is estimated ([`BladeModel::step`]).
-    pub swashplate_input: [f64; 2],
+    /// When an external swashplate's motion was last imposed (s): with the velocity it was
+    /// given ([`DeviceState::swashplate_velocity_input`]) the next step's acceleration is
+    /// estimated from it ([`BladeModel::step`]).
+    pub swashplate_input_time: f64,
 }
 
 /// Values of a [`DeviceRecord`] in [`BladeState::to_vec`], with the device force model of the
 /// tangent anchor's drive (3).
-const DEVICE_LEN: usize = 21;
+const DEVICE_LEN: usize = DeviceState::LEN + 5;
 
 impl DeviceRecord {
     fn to(&self, anchor_force: [f64; 3], out: &mut Vec<f64>) {
-        let s = &self.state;
-        let flag = |b: bool| if b { 1.0 } else { 0.0 };
-        out.extend_from_slice(&[
-            s.x_a,
-            s.v_a,
-            s.x_c,
-            s.v_c,
-            flag(s.engaged),
-            flag(s.sticking),
-            f64::from(s.slip_direction),
-            s.time_in_contact_state,
-            s.friction_force,
-            s.friction_dissipation,
-            s.viscous_dissipation,
-            s.base_work,
-            s.swashplate_work,
-            s.swashplate_acceleration,
-            s.swashplate_velocity_input,
-            self.grid_origin,
-            self.swashplate_input[0],
-            self.swashplate_input[1],
-        ]);
+        out.extend_from_slice(&self.state.to_values());
+        out.extend_from_slice(&[self.grid_origin, self.swashplate_input_time]);
         out.extend_from_slice(&anchor_force);
     }
 
     fn from(v: &[f64]) -> Result<(Self, [f64; 3]), BladeError> {
-        let flag = |x: f64| match x {
-            0.0 => Ok(false),
-            1.0 => Ok(true),
-            _ => Err(BladeError::BadState(format!("device flag {x}"))),
+        let n = DeviceState::LEN;
+        let state = DeviceState::from_values(&v[..n]).map_err(BladeError::BadState)?;
+        let record = Self {
+            state,
+            grid_origin: v[n],
+            swashplate_input_time: v[n + 1],
         };
-        let slip = match v[6] {
-            -1.0 => -1,
-            0.0 => 0,
-            1.0 => 1,
-            x => return Err(BladeError::BadState(format!("device slip direction {x}"))),
-        };
-        let state = DeviceState {
-            x_a: v[0],
-            v_a: v[1],
-            x_c: v[2],
-            v_c: v[3],
-            engaged: flag(v[4])?,
-            sticking: flag(v[5])?,
-            slip_direction: slip,
-            time_in_contact_state: v[7],
-            friction_force: v[8],
-            friction_dissipation: v[9],
-            viscous_dissipation: v[10],
-            base_work: v[11],
-            swashplate_work: v[12],
-            swashplate_acceleration: v[13],
-            swashplate_velocity_input: v[14],
-        };
-        Ok((
-            Self {
-                state,
-                grid_origin: v[15],
-                swashplate_input: [v[16], v[17]],
-            },
-            [v[18], v[19], v[20]],
-        ))
+        Ok((record, [v[n + 2], v[n + 3], v[n + 4]]))
     }
 }
 
@@ -486,7 +439,7 @@ impl BladeState {
 
     /// Flat layout: `[n, t, psi, eta, theta, has_anchor, q, q', q'', a,
     /// (dt, frame(23), pitch(3), downwash, q, q', q'') if has_anchor, inflow,
-    /// (device state (15), grid origin, swashplate input (2), anchor's device force model (3)) with the device]`.
+    /// (device state ([`DeviceState::LEN`]), grid origin, swashplate input time, anchor's device force model (3)) with the device]`.
     pub fn to_vec(&self) -> Vec<f64> {
         let n = self.q.len();
         let mut v = Vec::with_capacity(7 + 7 * n + 20);
@@ -1838,7 +1791,10 @@ impl BladeModel {
         let t = self.state.time;
         let record = self.state.device.as_mut().expect("the device's state");
         let [x, v] = inputs.swashplate;
-        let [t_last, v_last] = record.swashplate_input;
+        let (t_last, v_last) = (
+            record.swashplate_input_time,
+            record.state.swashplate_velocity_input,
+        );
         let a = if t > t_last {
             (v - v_last) / (t - t_last)
         } else {
@@ -1853,7 +1809,7 @@ impl BladeModel {
                 message: format!("swashplate.position_input, swashplate.velocity_input: {e}"),
             })?;
         record.state = *engine.state();
-        record.swashplate_input = [t, v];
+        record.swashplate_input_time = t;
         Ok(())
     }
 
@@ -2104,7 +2060,7 @@ impl BladeModel {
             self.state.device = Some(DeviceRecord {
                 state: start,
                 grid_origin: t0,
-                swashplate_input: [t0, inputs.swashplate[1]],
+                swashplate_input_time: t0,
             });
             self.device = Some((engine, t0));
         }

@@ -334,45 +334,9 @@ impl Model for ImpedanceDevice {
 }
 
 fn save_device_state(s: &DeviceState, w: &mut StateWriter) {
-    for x in [s.x_a, s.v_a, s.x_c, s.v_c] {
-        w.f64(x);
-    }
-    w.bool(s.engaged);
-    w.bool(s.sticking);
-    w.i32(i32::from(s.slip_direction));
-    for x in [
-        s.time_in_contact_state,
-        s.friction_force,
-        s.friction_dissipation,
-        s.viscous_dissipation,
-        s.base_work,
-        s.swashplate_work,
-        s.swashplate_acceleration,
-        s.swashplate_velocity_input,
-    ] {
-        w.f64(x);
-    }
+    w.f64s(&s.to_values());
 }
 
 fn load_device_state(r: &mut StateReader) -> Result<DeviceState, String> {
-    Ok(DeviceState {
-        x_a: r.f64()?,
-        v_a: r.f64()?,
-        x_c: r.f64()?,
-        v_c: r.f64()?,
-        engaged: r.bool()?,
-        sticking: r.bool()?,
-        slip_direction: i8::try_from(r.i32()?)
-            .ok()
-            .filter(|d| (-1..=1).contains(d))
-            .ok_or("serialized FMU state holds a bad slip direction")?,
-        time_in_contact_state: r.f64()?,
-        friction_force: r.f64()?,
-        friction_dissipation: r.f64()?,
-        viscous_dissipation: r.f64()?,
-        base_work: r.f64()?,
-        swashplate_work: r.f64()?,
-        swashplate_acceleration: r.f64()?,
-        swashplate_velocity_input: r.f64()?,
-    })
+    DeviceState::from_values(&r.f64s(DeviceState::LEN)?)
 }
