@@ -1,5 +1,6 @@
-//! The motion of the pitch-horn point that drives the device (the base), and the cubic Hermite
-//! interpolant of it inside an internal step (`theory/device.md §1`, §3).
+//! The motion of the pitch-horn point that drives the device (the base; `theory/device.md §1`).
+//! Inside an internal step the device sees its cubic Hermite interpolant
+//! ([`crate::numerics::hermite::taylor_at_start`], §3).
 
 use serde::{Deserialize, Serialize};
 
@@ -59,17 +60,6 @@ impl BaseMotion for FirstOrderHold {
             self.velocity,
         )
     }
-}
-
-/// Taylor coefficients `[w, w', w'', w''']` at the start of the cubic Hermite interpolant of
-/// `(w0, v0)` and `(w1, v1)` over `length` (s): the base inside an internal step
-/// (`theory/device.md §3`).
-pub(super) fn hermite_taylor(w0: f64, v0: f64, w1: f64, v1: f64, length: f64) -> [f64; 4] {
-    let d = w1 - w0 - v0 * length;
-    let e = v1 - v0;
-    let a3 = (6.0 * e * length - 12.0 * d) / length.powi(3);
-    let a2 = (e - 0.5 * a3 * length * length) / length;
-    [w0, v0, a2, a3]
 }
 
 #[cfg(test)]

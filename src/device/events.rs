@@ -8,6 +8,7 @@ use super::augmented::{
 use super::contact::{Contact, EventKind, sign};
 use super::exact_flow::{LazySegment, Segment};
 use super::parameters::{DeviceMode, DeviceParameters};
+use crate::numerics::hermite::interpolate_ends;
 
 /// Events are located to this fraction of the internal step.
 pub(super) const EVENT_TOLERANCE: f64 = 1e-12;
@@ -139,12 +140,7 @@ fn hermite_dip(g0: f64, d0: f64, g1: f64, d1: f64, length: f64, sigma: f64) -> O
     (1..SAMPLES)
         .map(|j| j as f64 / SAMPLES as f64)
         .find_map(|u| {
-            let u2 = u * u;
-            let u3 = u2 * u;
-            let p = (2.0 * u3 - 3.0 * u2 + 1.0) * g0
-                + (u3 - 2.0 * u2 + u) * length * d0
-                + (3.0 * u2 - 2.0 * u3) * g1
-                + (u3 - u2) * length * d1;
+            let (p, _) = interpolate_ends((g0, d0), (g1, d1), length, u);
             (sigma * p < 0.0).then_some(u * length)
         })
 }

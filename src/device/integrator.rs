@@ -5,7 +5,7 @@
 use super::augmented::{
     Augmented, FF, SystemMatrix, VA, VC, W, WD, XA, XC, stick_force_functional,
 };
-use super::base_motion::{BaseMotion, hermite_taylor};
+use super::base_motion::BaseMotion;
 use super::contact::{self, Contact, EventKind};
 use super::energy::Energy;
 use super::events::{self, EVENT_TOLERANCE, Probe};
@@ -14,6 +14,14 @@ use super::linear_system::LinearSystem;
 use super::parameters::{DeviceParameters, ParameterError};
 use super::report::{ContactEvent, DeviceError, StepReport, Transition};
 use super::state::DeviceState;
+use crate::numerics::hermite::taylor_at_start;
+
+/// The most internal steps one [`Device::step`] takes: 1e7 (tens of seconds of work); a longer
+/// call is refused ([`DeviceError::TooManySteps`]) so that no step runs without bound.
+pub const MAX_INTERNAL_STEPS: f64 = 1e7;
+
+/// Relative rounding of the clock below which two times are one (64 ulps).
+const CLOCK_ROUNDING: f64 = 64.0 * f64::EPSILON;
 
 /// The impedance control device's exact piecewise-linear integrator: the parameters, the
 /// augmented linear system, the cached flows of the full internal step and the origin of the
@@ -93,16 +101,32 @@ impl Device {
         {
             return Err(DeviceError::InvalidStep { t0, h, solver_step });
         }
+        let cells = h / solver_step;
+        if cells > MAX_INTERNAL_STEPS {
+            return Err(DeviceError::TooManySteps {
+                t0,
+                h,
+                solver_step,
+                limit: MAX_INTERNAL_STEPS,
+            });
+        }
         let mut report = StepReport::default();
         let t_end = t0 + h;
-        let snap = 1e-9 * solver_step;
+        // Times closer than `snap` are one: a billionth of a step, or the rounding of the clock
+        // where the absolute time makes that larger (a cell never shrinks to rounding size).
+        let snap = (1e-9 * solver_step).max(CLOCK_ROUNDING * t0.abs().max(t_end.abs()));
         let mut t = t0;
         let (mut w0, mut v0) = base.at(t);
         while t_end - t > snap {
-            // The cell of the anchored grid that starts at or contains `t`.
-            let k = ((t - self.grid_origin) / solver_step + 1e-9).floor();
+            // The cell of the anchored grid that starts at or contains `t` (a point within
+            // `snap` of `t` counts as `t`), ending at least `snap` after it.
+            let mut k = ((t - self.grid_origin + snap) / solver_step).floor();
             let mut cell_end = self.grid_origin + (k + 1.0) * solver_step;
-            if (t_end - cell_end).abs() <= snap || cell_end > t_end {
+            while cell_end - t <= snap {
+                k += 1.0;
+                cell_end = self.grid_origin + (k + 1.0) * solver_step;
+            }
+            if t_end - cell_end <= snap {
                 cell_end = t_end;
             }
             let length = cell_end - t;
@@ -113,10 +137,19 @@ impl Device {
             if !(w1.is_finite() && v1.is_finite()) {
                 return Err(DeviceError::NonFiniteBase { time: cell_end });
             }
+            // A cell within `snap` of a full step takes the full step's cached flows; the base's
+            // interpolant spans the cell's own length unless that is a full step to 1e-9 (at a
+            // large absolute time the two differ by the clock's rounding, which divided by the
+            // cube of a short step would make the base's jerk noise).
             let full = (length - solver_step).abs() <= snap;
+            let base_length = if (length - solver_step).abs() <= 1e-9 * solver_step {
+                solver_step
+            } else {
+                length
+            };
+            let taylor = taylor_at_start(w0, v0, w1, v1, base_length);
             let length = if full { solver_step } else { length };
             let flows = self.flows.get(&self.linear, length, full);
-            let taylor = hermite_taylor(w0, v0, w1, v1, length);
             let mut cell_report = StepReport::default();
             // A failed internal step leaves the state of the last completed one.
             let mut cell_state = *state;

@@ -77,6 +77,17 @@ pub enum DeviceError {
         /// Time of the internal step that failed (s).
         time: f64,
     },
+    /// The call needs more internal steps than [`crate::device::MAX_INTERNAL_STEPS`].
+    TooManySteps {
+        /// Start time of the call (s).
+        t0: f64,
+        /// Length of the call (s).
+        h: f64,
+        /// Internal solver step (s).
+        solver_step: f64,
+        /// The most internal steps of one call.
+        limit: f64,
+    },
     /// Too many contact events within one internal step.
     Chattering {
         /// Time reached (s).
@@ -102,6 +113,16 @@ impl fmt::Display for DeviceError {
                     "device state became non-finite in the step from t = {time} s"
                 )
             }
+            DeviceError::TooManySteps {
+                t0,
+                h,
+                solver_step,
+                limit,
+            } => write!(
+                f,
+                "a device step of {h:e} s from t = {t0} s needs {:e} internal steps of {solver_step:e} s, more than the {limit:e} one step may take: use a shorter communication step",
+                h / solver_step
+            ),
             DeviceError::Chattering { time, events } => write!(
                 f,
                 "device contact chattering: {events} events in one internal step at t = {time} s (increase device.min_dwell)"
