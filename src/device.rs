@@ -39,7 +39,7 @@ mod report;
 mod state;
 
 pub use base_motion::{BaseMotion, FirstOrderHold, Harmonic};
-pub use integrator::{Device, MAX_INTERNAL_STEPS};
+pub use integrator::{Device, MAX_WORK};
 pub use parameters::{DeviceMode, DeviceParameters, ParameterError, Swashplate};
 pub use report::{ContactEvent, DeviceError, StepReport, Transition};
 pub use state::DeviceState;

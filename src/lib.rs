@@ -8,6 +8,7 @@
 //! - [`device`]: the impedance control device (seed Eqs. 14-15, theory/device.md).
 //! - [`harmonic`]: least-squares harmonic fits for transmissibility.
 //! - [`blade`]: the rotating elastic blade (theory/kinematics.md, structure.md, aerodynamics.md, time_integration.md).
+//! - [`limits`]: the allowed ranges of the physical parameters, read by the physics and the FMUs.
 //! - [`models`]: the FMUs: each model's variable table and its glue to the physics.
 //! - [`numerics`]: the cubic Hermite basis and quadrature, the banded LU, dual numbers and the
 //!   3-vector.
@@ -17,6 +18,7 @@ pub mod blade;
 pub mod device;
 pub mod fmi;
 pub mod harmonic;
+pub mod limits;
 pub mod models;
 pub mod numerics;
 

@@ -4,8 +4,7 @@
 //! one call.
 
 use rotorblade::device::{
-    BaseMotion, Device, DeviceError, DeviceMode, DeviceParameters, DeviceState, Harmonic,
-    MAX_INTERNAL_STEPS,
+    BaseMotion, Device, DeviceError, DeviceMode, DeviceParameters, DeviceState, Harmonic, MAX_WORK,
 };
 
 /// The seed's 6/rev-like excitation of the default device: 1 mm at 40 Hz.
@@ -86,16 +85,49 @@ fn internal_steps_near_the_clocks_resolution_make_progress() {
     }
 }
 
-/// A call that would take more than `MAX_INTERNAL_STEPS` internal steps is refused, with a
-/// message giving its size, and leaves the state as it was.
+/// A call that would take more than `MAX_WORK` (internal steps weighted by probe points) is
+/// refused, with a message giving its size, and leaves the state as it was.
 #[test]
 fn a_call_beyond_the_work_bound_is_refused() {
     let p = DeviceParameters::default();
     let (mut device, mut state) = Device::start(p, 0.0, &BASE).unwrap();
     let before = state;
-    let h = 2.0 * MAX_INTERNAL_STEPS * 1e-4;
+    let h = MAX_WORK * 1e-4;
     let error = device.step(&mut state, 0.0, h, 1e-4, &BASE).unwrap_err();
     assert!(matches!(error, DeviceError::TooManySteps { .. }), "{error}");
-    assert!(error.to_string().contains("2e7 internal steps"), "{error}");
+    assert!(
+        error.to_string().contains("5.000e7 internal steps"),
+        "{error}"
+    );
     assert_eq!(positions(&state), positions(&before));
+}
+
+/// The stiffest and most damped device the ranges allow (k2 = 1e10 N/m; c1 = 1e5 N s/m on a
+/// 200 g swashplate, a rate of 5e5 1/s) takes internal steps of at
+/// most 64 rad of its fastest mode: a 1 ms call of internal steps of 1 ms finishes finite in
+/// many short ones; far beyond the ranges (k2 = 1e20 N/m, where each internal step of 1 ms once
+/// needed gigabytes of probe points) the device is refused when built.
+#[test]
+fn the_stiffest_allowed_device_takes_bounded_internal_steps() {
+    for p in [
+        DeviceParameters {
+            k2: 1e10,
+            ..DeviceParameters::default()
+        },
+        DeviceParameters {
+            c1: 1e5,
+            controlled_mass: 0.2,
+            ..DeviceParameters::default()
+        },
+    ] {
+        let (mut device, mut state) = Device::start(p, 0.0, &BASE).unwrap();
+        let report = device.step(&mut state, 0.0, 1e-3, 1e-3, &BASE).unwrap();
+        assert!(report.substeps > 1, "{report:?}");
+        assert!(positions(&state).iter().all(|x| x.is_finite()));
+    }
+    let absurd = DeviceParameters {
+        k2: 1e20,
+        ..DeviceParameters::default()
+    };
+    assert!(Device::start(absurd, 0.0, &BASE).is_err());
 }

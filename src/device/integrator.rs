@@ -16,9 +16,15 @@ use super::report::{ContactEvent, DeviceError, StepReport, Transition};
 use super::state::DeviceState;
 use crate::numerics::hermite::taylor_at_start;
 
-/// The most internal steps one [`Device::step`] takes: 1e7 (tens of seconds of work); a longer
-/// call is refused ([`DeviceError::TooManySteps`]) so that no step runs without bound.
-pub const MAX_INTERNAL_STEPS: f64 = 1e7;
+/// The most work one [`Device::step`] does, in internal steps weighted by their probe points
+/// (`1 + probes`; an internal step of the default device costs about 2 us): 5e7, tens of seconds.
+/// A longer call is refused ([`DeviceError::TooManySteps`]) so that no step runs without bound.
+pub const MAX_WORK: f64 = 5e7;
+
+/// The most radians of the fastest mode one internal step spans (`rate_bound h`): a stiffer
+/// device takes shorter internal steps, so that the probe points and Taylor chunks of a step,
+/// and the memory they take, stay bounded (64 and 16).
+const MAX_CELL_REACH: f64 = 64.0;
 
 /// Relative rounding of the clock below which two times are one (64 ulps).
 const CLOCK_ROUNDING: f64 = 64.0 * f64::EPSILON;
@@ -82,8 +88,9 @@ impl Device {
         Ok((device, state))
     }
 
-    /// Advances `state` from `t0` over `h` (s) with internal steps of at most `solver_step` (s),
-    /// driven by `base`, locating every contact event inside the steps. On an error `state` is
+    /// Advances `state` from `t0` over `h` (s) with internal steps of at most `solver_step` (s)
+    /// and of at most 64 rad of the fastest mode, driven by `base`, locating every contact event
+    /// inside the steps. On an error `state` is
     /// that of the last completed internal step.
     pub fn step(
         &mut self,
@@ -101,13 +108,14 @@ impl Device {
         {
             return Err(DeviceError::InvalidStep { t0, h, solver_step });
         }
-        let cells = h / solver_step;
-        if cells > MAX_INTERNAL_STEPS {
+        let solver_step = solver_step.min(MAX_CELL_REACH / self.linear.rate_bound);
+        let cells = (h / solver_step).ceil();
+        if cells * (1 + probe_count(self.linear.rate_bound * solver_step)) as f64 > MAX_WORK {
             return Err(DeviceError::TooManySteps {
                 t0,
                 h,
                 solver_step,
-                limit: MAX_INTERNAL_STEPS,
+                limit: MAX_WORK,
             });
         }
         let mut report = StepReport::default();

@@ -1,8 +1,9 @@
 //! The device's parameters (FMU names `device.*`), their ranges and the derived masses and
 //! stiffnesses (`theory/device.md §1`).
 
+pub use crate::limits::ParameterError;
+use crate::limits::{Limits, number};
 use serde::{Deserialize, Serialize};
-use std::fmt;
 
 // ---------------------------------------------------------------------------------------------------
 
@@ -99,68 +100,72 @@ impl Default for DeviceParameters {
     }
 }
 
-/// A parameter outside its allowed range.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct ParameterError {
-    /// The FMU variable name, e.g. `device.k1`.
-    pub variable: &'static str,
-    /// What is allowed and what was given.
-    pub message: String,
-}
-
-impl fmt::Display for ParameterError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{}: {}", self.variable, self.message)
-    }
-}
-
-impl std::error::Error for ParameterError {}
-
 impl DeviceParameters {
-    /// Checks every parameter against its allowed range.
+    /// `device.actuating_mass` and `device.controlled_mass`: 1 g to 100 kg, around the default
+    /// device's 0.25 and 1 kg by more than two orders either way.
+    pub const MASS: Limits = Limits::new(1e-3, 100.0, "kg");
+    /// `device.k1`, `device.k2` and `device.support_stiffness` (the last from 0): up to 1e10 N/m,
+    /// ten times a steel pitch link's axial stiffness (about 1e9 N/m).
+    pub const STIFFNESS: Limits = Limits::new(1.0, 1e10, "N/m");
+    /// `device.c1`, `device.c2` and `device.support_damping`: up to 1e5 N s/m.
+    pub const DAMPING: Limits = Limits::new(0.0, 1e5, "N.s/m");
+    /// `device.friction_capacity`: from 0 (no clamping) to +inf (a rigid clamp).
+    pub const FRICTION_CAPACITY: Limits = Limits::new(0.0, f64::INFINITY, "N");
+    /// `device.min_dwell`: 1 us (faster than any piezo clamp switches) to 1 s.
+    pub const MIN_DWELL: Limits = Limits::new(1e-6, 1.0, "s");
+    /// The fastest mode the integrator takes, `sqrt(k/m) + c/m` of either mass (1/s): 1e6 1/s, a
+    /// mode at 160 kHz. Its Taylor series in time stays within the range of floating point.
+    pub const MAX_RATE: f64 = 1e6;
+
+    /// Checks every parameter against its range ([`Limits`]) and the masses, springs and
+    /// dampers together against [`DeviceParameters::MAX_RATE`].
     pub fn validate(&self) -> Result<(), ParameterError> {
-        fn positive(variable: &'static str, unit: &str, value: f64) -> Result<(), ParameterError> {
-            if value.is_finite() && value > 0.0 {
-                Ok(())
-            } else {
-                Err(ParameterError {
+        let support = Limits {
+            min: 0.0,
+            ..Self::STIFFNESS
+        };
+        Self::MASS.check("device.actuating_mass", self.actuating_mass)?;
+        Self::MASS.check("device.controlled_mass", self.controlled_mass)?;
+        Self::STIFFNESS.check("device.k1", self.k1)?;
+        Self::STIFFNESS.check("device.k2", self.k2)?;
+        Self::DAMPING.check("device.c1", self.c1)?;
+        Self::DAMPING.check("device.c2", self.c2)?;
+        Self::FRICTION_CAPACITY.check("device.friction_capacity", self.friction_capacity)?;
+        support.check("device.support_stiffness", self.support_stiffness)?;
+        Self::DAMPING.check("device.support_damping", self.support_damping)?;
+        Self::MIN_DWELL.check("device.min_dwell", self.min_dwell)?;
+        self.check_rates()
+    }
+
+    /// The rate `sqrt(k/m) + c/m` of each mass on its springs and dampers, within
+    /// [`DeviceParameters::MAX_RATE`]; the error names the mass's spring.
+    fn check_rates(&self) -> Result<(), ParameterError> {
+        let (kc, cc) = self.controlled_stiffness();
+        let rate = |k: f64, c: f64, m: f64| (k / m).sqrt() + c / m;
+        let mut masses = vec![(
+            "device.k2",
+            "sqrt(k2 / m_a) + c2 / m_a",
+            rate(self.k2, self.c2, self.actuating_mass),
+        )];
+        if !self.external() {
+            masses.push((
+                "device.k1",
+                "sqrt((k1 + k_s) / m_c) + (c1 + c_s) / m_c",
+                rate(kc, cc, self.controlled_mass),
+            ));
+        }
+        for (variable, formula, value) in masses {
+            if value > Self::MAX_RATE {
+                return Err(ParameterError {
                     variable,
-                    message: format!("must be finite and > 0 {unit}, got {value}"),
-                })
+                    message: format!(
+                        "with its mass and damper gives a mode faster than the integrator takes: {formula} = {value:.3e} 1/s, at most {} 1/s",
+                        number(Self::MAX_RATE)
+                    ),
+                });
             }
         }
-        fn non_negative(
-            variable: &'static str,
-            unit: &str,
-            value: f64,
-        ) -> Result<(), ParameterError> {
-            if value.is_finite() && value >= 0.0 {
-                Ok(())
-            } else {
-                Err(ParameterError {
-                    variable,
-                    message: format!("must be finite and >= 0 {unit}, got {value}"),
-                })
-            }
-        }
-        positive("device.actuating_mass", "kg", self.actuating_mass)?;
-        positive("device.controlled_mass", "kg", self.controlled_mass)?;
-        positive("device.k1", "N/m", self.k1)?;
-        positive("device.k2", "N/m", self.k2)?;
-        non_negative("device.c1", "N s/m", self.c1)?;
-        non_negative("device.c2", "N s/m", self.c2)?;
-        if self.friction_capacity.is_nan() || self.friction_capacity < 0.0 {
-            return Err(ParameterError {
-                variable: "device.friction_capacity",
-                message: format!(
-                    "must be >= 0 N (+inf for a rigid clamp), got {}",
-                    self.friction_capacity
-                ),
-            });
-        }
-        non_negative("device.support_stiffness", "N/m", self.support_stiffness)?;
-        non_negative("device.support_damping", "N s/m", self.support_damping)?;
-        positive("device.min_dwell", "s", self.min_dwell)
+        Ok(())
     }
 
     pub(super) fn total_mass(&self) -> f64 {

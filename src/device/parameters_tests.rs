@@ -11,7 +11,7 @@ fn validate_refuses_out_of_range_parameters() {
                 ..DeviceParameters::default()
             },
             "device.actuating_mass",
-            "> 0 kg",
+            "[0.001, 100] kg",
             "-1",
         ),
         (
@@ -20,7 +20,7 @@ fn validate_refuses_out_of_range_parameters() {
                 ..DeviceParameters::default()
             },
             "device.controlled_mass",
-            "> 0 kg",
+            "[0.001, 100] kg",
             "NaN",
         ),
         (
@@ -29,7 +29,7 @@ fn validate_refuses_out_of_range_parameters() {
                 ..DeviceParameters::default()
             },
             "device.k1",
-            "> 0 N/m",
+            "[1, 1e10] N/m",
             "0",
         ),
         (
@@ -38,7 +38,7 @@ fn validate_refuses_out_of_range_parameters() {
                 ..DeviceParameters::default()
             },
             "device.k2",
-            "finite",
+            "[1, 1e10] N/m",
             "inf",
         ),
         (
@@ -47,7 +47,7 @@ fn validate_refuses_out_of_range_parameters() {
                 ..DeviceParameters::default()
             },
             "device.c2",
-            ">= 0 N s/m",
+            "[0, 1e5] N.s/m",
             "-0.5",
         ),
         (
@@ -56,7 +56,7 @@ fn validate_refuses_out_of_range_parameters() {
                 ..DeviceParameters::default()
             },
             "device.friction_capacity",
-            ">= 0 N",
+            "[0, inf] N",
             "NaN",
         ),
         (
@@ -65,7 +65,7 @@ fn validate_refuses_out_of_range_parameters() {
                 ..DeviceParameters::default()
             },
             "device.min_dwell",
-            "> 0 s",
+            "[1e-6, 1] s",
             "0",
         ),
     ];
@@ -86,4 +86,33 @@ fn validate_refuses_out_of_range_parameters() {
         ..DeviceParameters::default()
     };
     assert!(rigid.validate().is_ok());
+}
+
+/// The masses, springs and dampers together: a mode faster than `MAX_RATE` is refused, naming
+/// the spring of the mass at fault and the rate in scientific notation.
+#[test]
+fn validate_refuses_modes_faster_than_the_integrator_takes() {
+    let stiff_actuator = DeviceParameters {
+        k2: 1e10,
+        actuating_mass: 1e-3,
+        ..DeviceParameters::default()
+    };
+    let e = stiff_actuator.validate().unwrap_err();
+    assert_eq!(e.variable, "device.k2");
+    assert!(e.message.contains("= 3.182e6 1/s, at most 1e6 1/s"), "{e}");
+    let damped_swashplate = DeviceParameters {
+        c1: 1e5,
+        controlled_mass: 1e-2,
+        ..DeviceParameters::default()
+    };
+    assert_eq!(
+        damped_swashplate.validate().unwrap_err().variable,
+        "device.k1"
+    );
+    // The same swashplate in another model is not integrated here.
+    let external = DeviceParameters {
+        swashplate: Swashplate::External,
+        ..damped_swashplate
+    };
+    assert!(external.validate().is_ok());
 }

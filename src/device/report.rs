@@ -77,7 +77,7 @@ pub enum DeviceError {
         /// Time of the internal step that failed (s).
         time: f64,
     },
-    /// The call needs more internal steps than [`crate::device::MAX_INTERNAL_STEPS`].
+    /// The call needs more work than [`crate::device::MAX_WORK`].
     TooManySteps {
         /// Start time of the call (s).
         t0: f64,
@@ -85,7 +85,7 @@ pub enum DeviceError {
         h: f64,
         /// Internal solver step (s).
         solver_step: f64,
-        /// The most internal steps of one call.
+        /// The most work of one call (internal steps weighted by their probe points).
         limit: f64,
     },
     /// Too many contact events within one internal step.
@@ -120,8 +120,8 @@ impl fmt::Display for DeviceError {
                 limit,
             } => write!(
                 f,
-                "a device step of {h:e} s from t = {t0} s needs {:e} internal steps of {solver_step:e} s, more than the {limit:e} one step may take: use a shorter communication step",
-                h / solver_step
+                "a device step of {h:e} s from t = {t0} s needs {:.3e} internal steps of {solver_step:.3e} s, more work than the {limit:e} units one step may take: use a shorter communication step",
+                (h / solver_step).ceil()
             ),
             DeviceError::Chattering { time, events } => write!(
                 f,
