@@ -3,7 +3,8 @@
 //!
 //! - [`export`]: `export_fmus!`, which binds a crate's models to the exported C functions;
 //! - [`registry`]: the models one binary exports, built once per process, found by GUID;
-//! - [`abi`]: the C functions behind the exports, the `unsafe` code of the crate;
+//! - [`abi`]: the C functions behind the exports, the `unsafe` code of the crate (types, guards,
+//!   lifecycle and values, FMU state and co-simulation);
 //! - [`state_machine`]: which call is legal in which state, as a const table;
 //! - [`instance`]: lifecycle, values, stepping and FMU state for any model;
 //! - [`enumeration`]: typed Enumerations, a Rust enum and its FMI items declared together;

@@ -35,7 +35,7 @@ def test_no_circle_of_files(report):
     assert report["circles"] == []
 
 
-@pytest.mark.xfail(strict=True, reason="known debt (issue 11): src/fmi/abi.rs (971 lines), src/blade/element.rs "
-                   "(623), src/models/rotor_blade/table.rs (609)")
+@pytest.mark.xfail(strict=True, reason="known debt (issue 11): src/blade/element.rs (623), "
+                   "src/models/rotor_blade/table.rs (609)")
 def test_no_file_over_600_lines(report):
     assert report["oversized"] == []
