@@ -30,12 +30,11 @@ def test_the_checker_sees_a_path_written_out_and_a_circle():
 
 
 @pytest.mark.xfail(strict=True, reason="known debt (issue 11): root <-> structure, the solver's impl blocks "
-                   "(device_coupling <-> newton <-> stepper), rotor_blade table <-> table_io")
+                   "(device_coupling <-> newton <-> stepper)")
 def test_no_circle_of_files(report):
     assert report["circles"] == []
 
 
-@pytest.mark.xfail(strict=True, reason="known debt (issue 11): src/blade/element.rs (623), "
-                   "src/models/rotor_blade/table.rs (609)")
+@pytest.mark.xfail(strict=True, reason="known debt (issue 11): src/blade/element.rs (623)")
 def test_no_file_over_600_lines(report):
     assert report["oversized"] == []

@@ -3,7 +3,7 @@
 
 use super::RotorBlade;
 use super::enums::{HubType, PitchLinkType, RotorSpeedMode};
-use super::table::Refs;
+use super::refs::Refs;
 use crate::blade::PitchRestraint;
 use crate::blade::hub::{ArticulatedHub, Hinge};
 use crate::blade::{

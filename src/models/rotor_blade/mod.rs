@@ -4,16 +4,19 @@
 //! inputs.
 //!
 //! Glue only: [`enums`] (the Enumerations as Rust enums), [`table`] and [`table_io`] (the
-//! variable table in sections, FMU.md names), [`mapping`] (values to the blade's configuration
-//! and inputs), and here the [`Model`] (stepping, outputs, the FMU state).
+//! variable table in sections, FMU.md names) with [`refs`] (the value references into it and
+//! the builder that hands them out), [`mapping`] (values to the blade's configuration and
+//! inputs), and here the [`Model`] (stepping, outputs, the FMU state).
 
 mod enums;
 mod mapping;
+mod refs;
 mod table;
 mod table_io;
 
 pub use enums::{HubType, InitialState, PitchLinkType, RotorSpeedMode};
-pub use table::{MODE_COUNT, Refs, table};
+pub use refs::{MODE_COUNT, Refs};
+pub use table::table;
 
 use crate::blade::{
     BladeError, BladeInputs, BladeModel, BladeState, ExternalLoads, Mode, ModeKind, PitchControls,

@@ -4,9 +4,9 @@
 //! outputs ([`super::table_io`]).
 
 use super::enums::{HubType, InitialState, PitchLinkType, RotorSpeedMode};
+use super::refs::{Builder, MODE_COUNT, Refs};
 use super::table_io;
-use crate::blade::BladeOutputs;
-use crate::blade::{AeroConfig, BladeConfig, ModeKind, STATION_COUNT, SectionProperties, SpinUp};
+use crate::blade::{AeroConfig, BladeConfig, ModeKind, SectionProperties, SpinUp};
 use crate::device::Swashplate;
 use crate::fmi::enumeration::Enumeration;
 use crate::fmi::variables::{Kind, Variable};
@@ -20,104 +20,6 @@ pub(super) const DEFAULT_PITCH_LINK_OFFSET: f64 = 0.03;
 /// A 10 cm horn toward the leading edge: with the lag hinge and bearing 5 cm beyond the flap
 /// hinge, a pitch-flap coupling tan delta3 = (F + L) / d = 0.5 (delta3 = 26.6 deg).
 pub(super) const DEFAULT_PITCH_HORN_LENGTH: f64 = 0.1;
-
-/// How many modes the FMU reports.
-pub const MODE_COUNT: usize = 6;
-
-/// Reads one output from the blade's outputs.
-pub(super) type ScalarOutput = fn(&BladeOutputs) -> f64;
-/// Reads one output of station k (0-based).
-pub(super) type StationOutput = fn(&BladeOutputs, usize) -> f64;
-
-/// The value references of the table, built together with it (see [`table`]).
-#[derive(Clone, Debug, Default)]
-pub struct Refs {
-    // parameters
-    pub(super) length: u32,
-    pub(super) mass_per_length: u32,
-    pub(super) ei_flap: u32,
-    pub(super) ei_lag: u32,
-    pub(super) gj: u32,
-    pub(super) ea: u32,
-    pub(super) k_m1_sq: u32,
-    pub(super) k_m2_sq: u32,
-    pub(super) k_a_sq: u32,
-    pub(super) cg_offset: u32,
-    pub(super) tension_axis_offset: u32,
-    pub(super) eb1: u32,
-    pub(super) eb2: u32,
-    pub(super) ec1: u32,
-    pub(super) chord: u32,
-    pub(super) pretwist: u32,
-    pub(super) elements: u32,
-    pub(super) mesh_grading: u32,
-    pub(super) structural_damping: u32,
-    pub(super) root_offset: u32,
-    pub(super) hub_type: u32,
-    pub(super) flap_hinge_offset: u32,
-    pub(super) lag_hinge_offset: u32,
-    pub(super) pitch_link_offset: u32,
-    pub(super) pitch_horn_length: u32,
-    pub(super) flap_hinge_stiffness: u32,
-    pub(super) flap_hinge_damping: u32,
-    pub(super) lag_hinge_stiffness: u32,
-    pub(super) lag_damper: u32,
-    pub(super) pitch_link_type: u32,
-    pub(super) swashplate_type: u32,
-    /// The first of the `device.*` parameters ([`device_table::parameter_variables`]).
-    pub(super) device_first: u32,
-    pub(super) device_engaged: u32,
-    pub(super) gravity: u32,
-    pub(super) speed_mode: u32,
-    pub(super) spinup_acceleration: u32,
-    pub(super) spinup_duration: u32,
-    pub(super) initial_state: u32,
-    pub(super) solver_step: u32,
-    pub(super) rho_inf: u32,
-    pub(super) newton_tolerance: u32,
-    pub(super) modes_rotor_speed: u32,
-    pub(super) aero_enabled: u32,
-    pub(super) air_density: u32,
-    pub(super) lift_slope: u32,
-    pub(super) drag_coefficient: u32,
-    pub(super) drag_coefficient_1: u32,
-    pub(super) drag_coefficient_2: u32,
-    pub(super) ac_offset: u32,
-    pub(super) tip_loss: u32,
-    pub(super) inflow_time_constant: u32,
-    pub(super) blade_count: u32,
-    pub(super) hh_amplitude: u32,
-    pub(super) hh_harmonic: u32,
-    pub(super) hh_phase: u32,
-    /// `mode[k].frequency`, `.damping_ratio`, `.kind` (calculated parameters).
-    pub(super) modes: [[u32; 3]; MODE_COUNT],
-    // inputs
-    pub(super) omega_input: u32,
-    pub(super) omega_dot_input: u32,
-    pub(super) tip_force_flap: u32,
-    pub(super) tip_force_lag: u32,
-    pub(super) collective: u32,
-    pub(super) cyclic_cos: u32,
-    pub(super) cyclic_sin: u32,
-    pub(super) station_load: [[u32; 3]; STATION_COUNT],
-    pub(super) swashplate_position_input: u32,
-    pub(super) swashplate_velocity_input: u32,
-    // outputs
-    pub(super) scalar_outputs: Vec<(u32, ScalarOutput)>,
-    pub(super) station_outputs: [Vec<(u32, StationOutput)>; STATION_COUNT],
-}
-
-/// A table and the value references into it, made in one pass so that they cannot disagree.
-pub(super) struct Builder {
-    vars: Vec<Variable>,
-}
-
-impl Builder {
-    pub(super) fn add(&mut self, v: Variable) -> u32 {
-        self.vars.push(v);
-        (self.vars.len() - 1) as u32
-    }
-}
 
 pub(super) fn real_param(
     name: &str,
@@ -133,7 +35,7 @@ pub(super) fn real_param(
 
 /// The RotorBlade variable table and its value references.
 pub fn table() -> (Vec<Variable>, Refs) {
-    let mut b = Builder { vars: Vec::new() };
+    let mut b = Builder::new();
     let mut r = Refs::default();
     blade(&mut b, &mut r);
     hub(&mut b, &mut r);
@@ -142,7 +44,7 @@ pub fn table() -> (Vec<Variable>, Refs) {
     aero(&mut b, &mut r);
     table_io::inputs(&mut b, &mut r);
     table_io::outputs(&mut b, &mut r);
-    (b.vars, r)
+    (b.into_variables(), r)
 }
 
 /// The blade: length, section properties, mesh, damping, root offset.

@@ -1,6 +1,6 @@
 //! The inputs and outputs sections of RotorBlade's variable table (see [`super::table`]).
 
-use super::table::{Builder, Refs, ScalarOutput, StationOutput};
+use super::refs::{Builder, Refs, ScalarOutput, StationOutput};
 use crate::blade::STATION_COUNT;
 use crate::blade::aero::MAX_CONTROL_ANGLE;
 use crate::fmi::variables::{Kind, Variable};
