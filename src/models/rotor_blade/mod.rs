@@ -254,3 +254,7 @@ impl Model for RotorBlade {
         Ok(model)
     }
 }
+
+#[cfg(test)]
+#[path = "state_format_tests.rs"]
+mod state_format_tests;
