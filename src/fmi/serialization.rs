@@ -55,6 +55,71 @@ impl StateWriter {
     }
 }
 
+/// One direction of a model's state encoding. A model declares its layout once, as one walk over
+/// its fields in order with a `StateCodec`; [`StateWriter`] runs the walk to write each field, and
+/// [`StateReader`] runs the same walk to read each field back into place, so the two directions
+/// cannot disagree.
+pub trait StateCodec {
+    /// Writing cannot fail ([`std::convert::Infallible`]); reading refuses a damaged payload.
+    type Error;
+    fn f64_field(&mut self, v: &mut f64) -> Result<(), Self::Error>;
+    fn u32_field(&mut self, v: &mut u32) -> Result<(), Self::Error>;
+    /// A length-prefixed array of exactly `v.len()` values.
+    fn f64_array(&mut self, v: &mut [f64]) -> Result<(), Self::Error>;
+    /// A length-prefixed array of `len` values, a length known only from an earlier field; read,
+    /// it replaces `v`.
+    fn f64_vec(&mut self, v: &mut Vec<f64>, len: usize) -> Result<(), Self::Error>;
+}
+
+impl StateCodec for StateWriter {
+    type Error = std::convert::Infallible;
+
+    fn f64_field(&mut self, v: &mut f64) -> Result<(), Self::Error> {
+        self.f64(*v);
+        Ok(())
+    }
+
+    fn u32_field(&mut self, v: &mut u32) -> Result<(), Self::Error> {
+        self.u32(*v);
+        Ok(())
+    }
+
+    fn f64_array(&mut self, v: &mut [f64]) -> Result<(), Self::Error> {
+        self.f64s(v);
+        Ok(())
+    }
+
+    fn f64_vec(&mut self, v: &mut Vec<f64>, len: usize) -> Result<(), Self::Error> {
+        debug_assert_eq!(v.len(), len, "the length field disagrees with the array");
+        self.f64s(v);
+        Ok(())
+    }
+}
+
+impl StateCodec for StateReader<'_> {
+    type Error = String;
+
+    fn f64_field(&mut self, v: &mut f64) -> Result<(), String> {
+        *v = self.f64()?;
+        Ok(())
+    }
+
+    fn u32_field(&mut self, v: &mut u32) -> Result<(), String> {
+        *v = self.u32()?;
+        Ok(())
+    }
+
+    fn f64_array(&mut self, v: &mut [f64]) -> Result<(), String> {
+        v.copy_from_slice(&self.f64s(v.len())?);
+        Ok(())
+    }
+
+    fn f64_vec(&mut self, v: &mut Vec<f64>, len: usize) -> Result<(), String> {
+        *v = self.f64s(len)?;
+        Ok(())
+    }
+}
+
 /// Reads typed fields back, refusing to read past the end.
 #[derive(Debug)]
 pub struct StateReader<'a> {

@@ -6,11 +6,13 @@
 //! Glue only: [`enums`] (the Enumerations as Rust enums), [`table`] and [`table_io`] (the
 //! variable table in sections, FMU.md names) with [`refs`] (the value references into it and
 //! the builder that hands them out), [`mapping`] (values to the blade's configuration and
-//! inputs), and here the [`Model`] (stepping, outputs, the FMU state).
+//! inputs), [`saved_state`] (the FMU state's fields, declared once for both directions), and
+//! here the [`Model`] (stepping, outputs, saving and loading).
 
 mod enums;
 mod mapping;
 mod refs;
+mod saved_state;
 mod table;
 mod table_io;
 
@@ -18,16 +20,14 @@ pub use enums::{HubType, InitialState, PitchLinkType, RotorSpeedMode};
 pub use refs::{MODE_COUNT, Refs};
 pub use table::table;
 
-use crate::blade::{
-    BladeError, BladeInputs, BladeModel, BladeState, ExternalLoads, Mode, ModeKind, PitchControls,
-    RotorSpeed, STATION_COUNT, SpinUp,
-};
+use crate::blade::{BladeError, BladeModel, Mode, ModeKind, SpinUp};
 use crate::fmi::enumeration::Enumeration;
 use crate::fmi::logging::Logger;
 use crate::fmi::model::{DefaultExperiment, Model, ModelInfo, StepError, Values};
 use crate::fmi::serialization::{StateReader, StateWriter};
 use crate::fmi::variables::Variable;
 use mapping::{aero_config, config, controls};
+use saved_state::SavedState;
 
 const DOCUMENTATION: &str = r#"
 <p>A rotating, uniform helicopter blade, hingeless or on a fully articulated hub, with elastic flap <i>w</i>, lag <i>v</i>,
@@ -179,78 +179,16 @@ impl Model for RotorBlade {
     }
 
     fn save(&self, w: &mut StateWriter) {
-        let inputs = self.blade.inputs();
-        match inputs.rotor {
-            RotorSpeed::Schedule(s) => {
-                w.u32(0);
-                w.f64(s.acceleration);
-                w.f64(s.duration);
-            }
-            RotorSpeed::Input { omega, omega_dot } => {
-                w.u32(1);
-                w.f64(omega);
-                w.f64(omega_dot);
-            }
-        }
-        // The former root-pitch input, always zero: kept so that saved states keep their layout.
-        w.f64s(&[0.0; 3]);
-        let l = &inputs.loads;
-        w.f64(l.tip_flap);
-        w.f64(l.tip_lag);
-        w.f64s(&l.station_flap);
-        w.f64s(&l.station_lag);
-        w.f64s(&l.station_pitch);
-        w.f64s(&inputs.swashplate);
-        let c = inputs.controls;
-        w.f64s(&[c.collective, c.cyclic_cos, c.cyclic_sin]);
-        let state = self.blade.state().to_vec();
-        w.u32(state.len() as u32);
-        w.f64s(&state);
+        SavedState::of(self.blade.inputs(), self.blade.state()).save(w);
     }
 
     fn load(values: &Values, r: &mut StateReader) -> Result<Self, String> {
         let mut model = RotorBlade::build(values)?;
-        let rotor = match r.u32()? {
-            0 => RotorSpeed::Schedule(SpinUp {
-                acceleration: r.f64()?,
-                duration: r.f64()?,
-            }),
-            1 => RotorSpeed::Input {
-                omega: r.f64()?,
-                omega_dot: r.f64()?,
-            },
-            t => return Err(format!("serialized FMU state holds rotor speed mode {t}")),
-        };
-        // The former root-pitch input (always zero).
-        r.f64s(3)?;
-        let mut loads = ExternalLoads {
-            tip_flap: r.f64()?,
-            tip_lag: r.f64()?,
-            ..Default::default()
-        };
-        loads.station_flap.copy_from_slice(&r.f64s(STATION_COUNT)?);
-        loads.station_lag.copy_from_slice(&r.f64s(STATION_COUNT)?);
-        loads.station_pitch.copy_from_slice(&r.f64s(STATION_COUNT)?);
-        let swashplate = r.f64s(2)?;
-        let c = r.f64s(3)?;
-        let n = r.u32()? as usize;
-        let flat = r.f64s(n)?;
-        let state =
-            BladeState::from_slice(&flat, model.blade.dof_count()).map_err(|e| e.to_string())?;
+        let saved = SavedState::load(r)?;
+        let inputs = saved.inputs()?;
+        let state = saved.blade_state(model.blade.dof_count())?;
         model.blade.set_state(state).map_err(|e| e.to_string())?;
-        model
-            .blade
-            .set_inputs(BladeInputs {
-                rotor,
-                controls: PitchControls {
-                    collective: c[0],
-                    cyclic_cos: c[1],
-                    cyclic_sin: c[2],
-                },
-                loads,
-                swashplate: [swashplate[0], swashplate[1]],
-            })
-            .map_err(|e| e.to_string())?;
+        model.blade.set_inputs(inputs).map_err(|e| e.to_string())?;
         Ok(model)
     }
 }

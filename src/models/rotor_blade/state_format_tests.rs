@@ -2,6 +2,7 @@
 //! must load in this one, so the layout only ever changes with the format's version.
 
 use super::*;
+use crate::blade::{BladeInputs, ExternalLoads, PitchControls, RotorSpeed};
 use crate::fmi::model::Values;
 use crate::fmi::serialization::{StateReader, StateWriter};
 
