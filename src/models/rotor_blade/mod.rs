@@ -1,7 +1,8 @@
-//! RotorBlade.fmu: the rotating elastic blade of [`crate::blade`] (MODEL.md sections 2, 3, 5,
-//! 6, 7), hingeless or articulated with a rigid pitch link or the impedance control device,
-//! with the seed's start-up or an input rotor speed, and external tip and distributed loads as
-//! inputs.
+//! RotorBlade.fmu: the rotating elastic blade of [`crate::blade`] (`theory/kinematics.md`,
+//! `theory/structure.md`, `theory/aerodynamics.md`, `theory/device.md`,
+//! `theory/time_integration.md`), hingeless or articulated with a rigid pitch link or the
+//! impedance control device, with the seed's start-up or an input rotor speed, and external tip
+//! and distributed loads as inputs.
 //!
 //! Glue only: [`enums`] (the Enumerations as Rust enums), [`table`] and [`table_io`] (the
 //! variable table in sections, FMU.md names) with [`refs`] (the value references into it and
