@@ -3,10 +3,9 @@
 //! control device in the link's place, whose root pitch is an unknown (theory/time_integration.md
 //! §5); and the articulated hub's frame at the hinge motion (theory/kinematics.md §2).
 
-use super::structure::Structure;
 use crate::blade::BladeState;
 use crate::blade::element::{Drive, Frame};
-use crate::blade::hub::{ArticulatedHub, blade_frame};
+use crate::blade::hub::{ArticulatedHub, HubGeometry, blade_frame};
 use crate::blade::kinematics::FrameMotion;
 use crate::blade::pitch_link::{HornHeightJet, PitchLinkGeometry};
 use crate::device::{DeviceParameters, Swashplate};
@@ -131,130 +130,83 @@ impl DevicePitch {
     }
 }
 
-impl Structure {
-    /// The hinge angle, rate and acceleration of hinge `k` (0 flap, 1 lag; 2 the root pitch
-    /// with the device) in the unknowns.
-    #[inline]
-    pub(super) fn hinge_of<T: Real>(&self, q: &[T], qd: &[T], qdd: &[T], k: usize) -> [T; 3] {
-        let i = self.element_dofs + k;
-        [q[i], qd[i], qdd[i]]
-    }
-
-    /// Sets the drive's frame (and up direction) to the articulated hub's at the hinge motion
-    /// in `q`, `qd`, `qdd` (nothing for the hingeless hub).
-    pub fn at_hinges(&self, drive: &mut Drive, q: &[f64], qd: &[f64], qdd: &[f64]) {
-        let Some((_, geometry)) = &self.hub else {
-            return;
-        };
-        let b = blade_frame(
-            geometry,
-            drive.rotor[0],
-            drive.rotor[1],
-            self.hinge_of(q, qd, qdd, 0),
-            self.hinge_of(q, qd, qdd, 1),
-        );
-        let arr = |v: V3<f64>| [v.x, v.y, v.z];
-        drive.frame = FrameMotion {
-            omega: arr(b.omega),
-            alpha: arr(b.alpha),
-            velocity: arr(b.velocity),
-            acceleration: arr(b.acceleration),
-            gravity: arr(b.up.scale(-self.gravity)),
-        };
-        drive.up = arr(b.up);
-        match &self.pitch {
-            RootPitch::Controls => {}
-            RootPitch::Link(link) => {
-                let (pitch, _) = link_pitch(
-                    link,
-                    drive.controls,
-                    self.hinge_of(q, qd, qdd, 0),
-                    self.hinge_of(q, qd, qdd, 1),
-                );
-                drive.pitch = pitch;
-            }
-            RootPitch::Device(_) => drive.pitch = self.hinge_of(q, qd, qdd, 2),
-        }
-    }
-
+impl RootPitch {
     /// The rigid pitch link (None without one).
-    pub fn pitch_link(&self) -> Option<&PitchLinkGeometry> {
-        match &self.pitch {
-            RootPitch::Link(link) => Some(link),
-            RootPitch::Controls | RootPitch::Device(_) => None,
+    pub fn link(&self) -> Option<&PitchLinkGeometry> {
+        match self {
+            Self::Link(link) => Some(link),
+            Self::Controls | Self::Device(_) => None,
         }
     }
 
     /// The impedance control device in place of the link (None without one).
     pub fn device(&self) -> Option<&DevicePitch> {
-        match &self.pitch {
-            RootPitch::Device(device) => Some(device),
-            RootPitch::Controls | RootPitch::Link(_) => None,
+        match self {
+            Self::Device(device) => Some(device),
+            Self::Controls | Self::Link(_) => None,
         }
     }
+}
 
-    /// The unknown of the root pitch (with the device in place of the link).
-    pub fn pitch_dof(&self) -> Option<usize> {
-        self.device().map(DevicePitch::pitch_dof)
-    }
-
-    /// [`DevicePitch::horn_motion`] (None without the device).
-    pub fn horn_motion(
-        &self,
-        controls: [f64; 3],
-        q: &[f64],
-        qd: &[f64],
-    ) -> Option<(f64, f64, HornHeightJet)> {
-        self.device().map(|d| d.horn_motion(controls, q, qd))
-    }
-
-    /// [`DevicePitch::static_force`] (zero without the device).
-    pub fn device_static_force(&self, swashplate: f64) -> [f64; 3] {
-        self.device()
-            .map_or([0.0; 3], |d| d.static_force(swashplate))
-    }
-
-    /// [`DevicePitch::swashplate_rest`] ((0, 0) without the device).
-    pub fn swashplate_rest(&self, controls: [f64; 3]) -> (f64, f64) {
-        self.device()
-            .map_or((0.0, 0.0), |d| d.swashplate_rest(controls))
-    }
-
-    /// [`DevicePitch::force_on_blade`] (0 without the device).
-    pub fn device_force(&self, state: &BladeState, controls: [f64; 3]) -> f64 {
-        self.device()
-            .map_or(0.0, |d| d.force_on_blade(state, controls))
-    }
-
-    /// The frame the elements see: the drive's (hingeless hub), or the articulated hub's at
-    /// the hinge motion `beta`, `zeta` (angle, rate, acceleration) in the unknowns' scalar.
-    /// With the device the root pitch is `theta` (else unused).
-    pub(super) fn frame<F: Real>(
-        &self,
-        drive: &Drive,
-        beta: [F; 3],
-        zeta: [F; 3],
-        theta: [F; 3],
-    ) -> Frame<F> {
-        let Some((_, geometry)) = &self.hub else {
-            return Frame::of(drive);
-        };
-        let b = blade_frame(geometry, drive.rotor[0], drive.rotor[1], beta, zeta);
-        let pitch = match &self.pitch {
-            RootPitch::Link(link) => link_pitch(link, drive.controls, beta, zeta).0,
-            RootPitch::Device(_) => theta,
-            RootPitch::Controls => drive.pitch.map(F::cst),
-        };
-        Frame {
-            omega: b.omega,
-            alpha: b.alpha,
-            velocity: b.velocity,
-            // Minus gravity, which is -g along the shaft.
-            acceleration: b.acceleration.plus(b.up.scale(self.gravity)),
-            pitch,
-            downwash: b.up.scale(drive.downwash),
-            hinges: Some(b.hinges),
+/// Sets the drive's frame (and up direction) to the articulated hub's of chain `geometry` at
+/// the hinge motion `beta`, `zeta` (angle, rate, acceleration), with gravity `gravity` (m/s^2)
+/// along the shaft, and its pitch to what `pitch` holds (the device's: `theta`).
+pub(super) fn set_hinged_frame(
+    geometry: &HubGeometry,
+    gravity: f64,
+    pitch: &RootPitch,
+    drive: &mut Drive,
+    beta: [f64; 3],
+    zeta: [f64; 3],
+    theta: [f64; 3],
+) {
+    let b = blade_frame(geometry, drive.rotor[0], drive.rotor[1], beta, zeta);
+    let arr = |v: V3<f64>| [v.x, v.y, v.z];
+    drive.frame = FrameMotion {
+        omega: arr(b.omega),
+        alpha: arr(b.alpha),
+        velocity: arr(b.velocity),
+        acceleration: arr(b.acceleration),
+        gravity: arr(b.up.scale(-gravity)),
+    };
+    drive.up = arr(b.up);
+    match pitch {
+        RootPitch::Controls => {}
+        RootPitch::Link(link) => {
+            let (pitch, _) = link_pitch(link, drive.controls, beta, zeta);
+            drive.pitch = pitch;
         }
+        RootPitch::Device(_) => drive.pitch = theta,
+    }
+}
+
+/// The frame the elements see on the articulated hub of chain `geometry` at the hinge motion
+/// `beta`, `zeta` (angle, rate, acceleration) in the unknowns' scalar, with gravity `gravity`
+/// (m/s^2) along the shaft; the root pitch is what `pitch` holds (the device's: `theta`).
+pub(super) fn hinged_frame<F: Real>(
+    geometry: &HubGeometry,
+    gravity: f64,
+    pitch: &RootPitch,
+    drive: &Drive,
+    beta: [F; 3],
+    zeta: [F; 3],
+    theta: [F; 3],
+) -> Frame<F> {
+    let b = blade_frame(geometry, drive.rotor[0], drive.rotor[1], beta, zeta);
+    let pitch = match pitch {
+        RootPitch::Link(link) => link_pitch(link, drive.controls, beta, zeta).0,
+        RootPitch::Device(_) => theta,
+        RootPitch::Controls => drive.pitch.map(F::cst),
+    };
+    Frame {
+        omega: b.omega,
+        alpha: b.alpha,
+        velocity: b.velocity,
+        // Minus gravity, which is -g along the shaft.
+        acceleration: b.acceleration.plus(b.up.scale(gravity)),
+        pitch,
+        downwash: b.up.scale(drive.downwash),
+        hinges: Some(b.hinges),
     }
 }
 

@@ -6,18 +6,19 @@
 // Loops over several parallel per-unknown vectors read clearer with an index.
 #![allow(clippy::needless_range_loop)]
 
-use super::root::{RootPitch, link_pitch};
+use super::root::{DevicePitch, RootPitch, hinged_frame, link_pitch, set_hinged_frame};
 use crate::blade::aero::{
     AeroConfig, AeroParams, element_thrust_terms, momentum_inflow, subtract_element_aero,
 };
-use crate::blade::element::{Drive, SectionConstants, element_forces};
+use crate::blade::element::{Drive, Frame, SectionConstants, element_forces};
 use crate::blade::hub::{ArticulatedHub, HingeAxis, HubGeometry, blade_frame};
 use crate::blade::kinematics::RigidMotion;
+use crate::blade::pitch_link::{HornHeightJet, PitchLinkGeometry};
 use crate::blade::stations;
 use crate::blade::{
     BladeConfig, BladeInputs, BladeState, ExternalLoads, STANDARD_GRAVITY, STATION_COUNT,
 };
-use crate::numerics::dual::V3;
+use crate::numerics::dual::{Real, V3};
 use crate::numerics::hermite::Element;
 
 /// Unknowns per node: `[u, u', v, v', w, w', phi, phi']`.
@@ -227,6 +228,102 @@ impl Structure {
             self.at_hinges(&mut d, &z, &z, &z);
         }
         d
+    }
+
+    /// The hinge angle, rate and acceleration of hinge `k` (0 flap, 1 lag; 2 the root pitch
+    /// with the device) in the unknowns.
+    #[inline]
+    pub(super) fn hinge_of<T: Real>(&self, q: &[T], qd: &[T], qdd: &[T], k: usize) -> [T; 3] {
+        let i = self.element_dofs + k;
+        [q[i], qd[i], qdd[i]]
+    }
+
+    /// Sets the drive's frame (and up direction) to the articulated hub's at the hinge motion
+    /// in `q`, `qd`, `qdd` (nothing for the hingeless hub).
+    pub fn at_hinges(&self, drive: &mut Drive, q: &[f64], qd: &[f64], qdd: &[f64]) {
+        let Some((_, geometry)) = &self.hub else {
+            return;
+        };
+        let theta = match &self.pitch {
+            RootPitch::Device(_) => self.hinge_of(q, qd, qdd, 2),
+            RootPitch::Controls | RootPitch::Link(_) => [0.0; 3],
+        };
+        set_hinged_frame(
+            geometry,
+            self.gravity,
+            &self.pitch,
+            drive,
+            self.hinge_of(q, qd, qdd, 0),
+            self.hinge_of(q, qd, qdd, 1),
+            theta,
+        );
+    }
+
+    /// The frame the elements see: the drive's (hingeless hub), or the articulated hub's at
+    /// the hinge motion `beta`, `zeta` (angle, rate, acceleration) in the unknowns' scalar.
+    /// With the device the root pitch is `theta` (else unused).
+    pub(super) fn frame<F: Real>(
+        &self,
+        drive: &Drive,
+        beta: [F; 3],
+        zeta: [F; 3],
+        theta: [F; 3],
+    ) -> Frame<F> {
+        match &self.hub {
+            None => Frame::of(drive),
+            Some((_, geometry)) => hinged_frame(
+                geometry,
+                self.gravity,
+                &self.pitch,
+                drive,
+                beta,
+                zeta,
+                theta,
+            ),
+        }
+    }
+
+    /// The rigid pitch link (None without one).
+    pub fn pitch_link(&self) -> Option<&PitchLinkGeometry> {
+        self.pitch.link()
+    }
+
+    /// The impedance control device in place of the link (None without one).
+    pub fn device(&self) -> Option<&DevicePitch> {
+        self.pitch.device()
+    }
+
+    /// The unknown of the root pitch (with the device in place of the link).
+    pub fn pitch_dof(&self) -> Option<usize> {
+        self.device().map(DevicePitch::pitch_dof)
+    }
+
+    /// [`DevicePitch::horn_motion`] (None without the device).
+    pub fn horn_motion(
+        &self,
+        controls: [f64; 3],
+        q: &[f64],
+        qd: &[f64],
+    ) -> Option<(f64, f64, HornHeightJet)> {
+        self.device().map(|d| d.horn_motion(controls, q, qd))
+    }
+
+    /// [`DevicePitch::static_force`] (zero without the device).
+    pub fn device_static_force(&self, swashplate: f64) -> [f64; 3] {
+        self.device()
+            .map_or([0.0; 3], |d| d.static_force(swashplate))
+    }
+
+    /// [`DevicePitch::swashplate_rest`] ((0, 0) without the device).
+    pub fn swashplate_rest(&self, controls: [f64; 3]) -> (f64, f64) {
+        self.device()
+            .map_or((0.0, 0.0), |d| d.swashplate_rest(controls))
+    }
+
+    /// [`DevicePitch::force_on_blade`] (0 without the device).
+    pub fn device_force(&self, state: &BladeState, controls: [f64; 3]) -> f64 {
+        self.device()
+            .map_or(0.0, |d| d.force_on_blade(state, controls))
     }
 
     /// Hinge springs and dampers: `(stiffness, damping)` of hinge `k`.
