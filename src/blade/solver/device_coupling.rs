@@ -6,7 +6,7 @@
 //! from the fit's (an event the fit did not see) the fit is redone about the converged motion and
 //! Newton runs again.
 
-use super::stepper::Integrator;
+use super::integrator::{DeviceStep, Integrator};
 use crate::blade::assembly::{DevicePitch, Structure};
 use crate::blade::element::Drive;
 use crate::blade::{BladeError, BladeInputs, BladeState, DeviceRecord, STANDARD_GRAVITY};
@@ -16,17 +16,6 @@ use crate::numerics::hermite;
 /// How many times a step refits the device's force model when the device's exact step finds
 /// a contact history other than the fit's (an event the fit did not see).
 const MAX_DEVICE_REFITS: usize = 2;
-
-/// One internal step of the device at the horn tip: from `t0` to `t1` (s) with the horn tip's
-/// height and rate `(w, w')` (m, m/s) at the two ends, which the device interpolates by the
-/// cubic Hermite.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct DeviceStep {
-    pub t0: f64,
-    pub t1: f64,
-    pub start: (f64, f64),
-    pub end: (f64, f64),
-}
 
 /// The device over one substep `[t0, t1]`: where it sits on the blade, its state at `t0` and
 /// the horn tip's motion `(w, w')` (m, m/s) there.

@@ -5,7 +5,7 @@
 // Loops over several parallel per-unknown vectors read clearer with an index.
 #![allow(clippy::needless_range_loop)]
 
-use super::stepper::Integrator;
+use super::integrator::Integrator;
 use crate::blade::assembly::Structure;
 use crate::blade::element::Drive;
 use crate::blade::kinematics::RotorSpeed;

@@ -1,24 +1,23 @@
 //! The integrator (theory/time_integration.md §4): a communication step `[t0, t0 + H]` in
 //! `ceil(H / solver.step)` equal substeps with the inputs held, each a generalized-alpha step
 //! solved by Newton; a substep that fails is halved (a few times) before the failure is
-//! reported; the spin-up schedule's end is a breakpoint. Owns the scratch: the iteration matrix
-//! and the state it was built from, the mass matrix, the work vectors, the device's integrator.
+//! reported; the spin-up schedule's end is a breakpoint. The top of the solver: `step` ->
+//! `advance_across` (the breakpoint) -> `advance` (halving) -> `substep` (one generalized-alpha
+//! step by [`newton`](super::newton), with the device by
+//! [`device_coupling`](super::device_coupling)); the scratch it works in is
+//! [`Integrator`]'s (`integrator.rs`).
 
 // Loops over several parallel per-unknown vectors read clearer with an index.
 #![allow(clippy::needless_range_loop)]
 
-use super::device_coupling::{DeviceStep, DeviceSubstep};
-use super::gen_alpha::GenAlpha;
+use super::device_coupling::DeviceSubstep;
+use super::integrator::Integrator;
 use super::newton::{DT_REUSE_TOLERANCE, REBUILD_CONTRACTION};
 use crate::blade::assembly::Structure;
 use crate::blade::config::invalid;
 use crate::blade::element::Drive;
 use crate::blade::kinematics::RotorSpeed;
-use crate::blade::{
-    BladeError, BladeInputs, BladeState, DeviceRecord, SolverSettings, TangentAnchor,
-};
-use crate::device::Device;
-use crate::numerics::banded::BorderedBand;
+use crate::blade::{BladeError, BladeInputs, BladeState, DeviceRecord};
 
 /// How many times a failing substep may be halved before the failure is reported.
 const MAX_SPLITS: usize = 5;
@@ -41,104 +40,7 @@ pub struct StepReport {
     pub device_fallbacks: usize,
 }
 
-/// Work vectors of a step (allocated once).
-#[derive(Clone, Debug)]
-pub(super) struct Work {
-    pub q: Vec<f64>,
-    pub qd: Vec<f64>,
-    pub qdd: Vec<f64>,
-    pub r: Vec<f64>,
-}
-
-/// The time integrator of a blade: its settings and scratch (nothing of it is state: a saved
-/// [`BladeState`] resumes bit for bit in a fresh one).
-#[derive(Clone, Debug)]
-pub struct Integrator {
-    pub(super) solver: SolverSettings,
-    pub(super) coeffs: GenAlpha,
-    pub(super) iteration: BorderedBand,
-    pub(super) iteration_anchor: Option<TangentAnchor>,
-    /// 1 / (length unit of the row): the error norm in force units.
-    pub(super) inv_units: Vec<f64>,
-    pub(super) work: Work,
-    backup: BladeState,
-    /// Factored mass matrix of the undeformed blade (acceleration jumps at input changes).
-    mass0: BorderedBand,
-    /// Its diagonal, for the Newton error measure.
-    pub(super) mass_diag: Vec<f64>,
-    /// The diagonal of the iteration matrix in use (before factorization): the Newton error
-    /// measure.
-    pub(super) iteration_diag: Vec<f64>,
-    /// The generalized external forces of the inputs' loads.
-    pub(super) f_ext: Vec<f64>,
-    pub(super) refreshes: usize,
-    halvings: usize,
-    /// The device's integrator (with the device in place of the link), its grid anchored at
-    /// the state's record's origin; the device's state lives in the record.
-    pub(super) device: Option<Device>,
-    pub(super) device_refits: usize,
-    /// Substeps kept at the last converged motion because a refit's Newton failed.
-    pub(super) device_fallbacks: usize,
-    /// Whether a refit's Newton failure may keep the substep (only once the substep has been
-    /// halved as far as allowed).
-    pub(super) device_fallback: bool,
-    /// The device's internal steps, when logging is on ([`Integrator::log_device_steps`]).
-    pub(super) device_log: Option<Vec<DeviceStep>>,
-}
-
 impl Integrator {
-    /// The integrator of `structure` with the settings `solver`.
-    pub fn new(structure: &Structure, solver: SolverSettings) -> Result<Self, BladeError> {
-        let n = structure.ndof;
-        let inv_units = structure.row_units().iter().map(|u| 1.0 / u).collect();
-        let mut mass0 = BorderedBand::new(n, structure.hinge_dofs, 15, 15);
-        let zero = vec![0.0; n];
-        structure.jacobian(
-            &Drive::default(),
-            &zero,
-            &zero,
-            &zero,
-            [0.0, 0.0, 1.0],
-            |i, j, v| mass0.add(i, j, v),
-        );
-        let mut mass_diag = vec![0.0; n];
-        for i in 0..n {
-            if structure.fixed[i] {
-                mass0.fix(i);
-            }
-            mass_diag[i] = mass0.diagonal(i).abs();
-        }
-        mass0.factor().map_err(|_| BladeError::Singular {
-            time: 0.0,
-            what: "mass matrix",
-        })?;
-        Ok(Self {
-            solver,
-            mass0,
-            mass_diag,
-            iteration_diag: vec![0.0; n],
-            coeffs: GenAlpha::new(solver.rho_inf),
-            iteration: BorderedBand::new(n, structure.hinge_dofs, 15, 15),
-            iteration_anchor: None,
-            inv_units,
-            work: Work {
-                q: vec![0.0; n],
-                qd: vec![0.0; n],
-                qdd: vec![0.0; n],
-                r: vec![0.0; n],
-            },
-            backup: BladeState::zeros(n),
-            f_ext: vec![0.0; n],
-            refreshes: 0,
-            halvings: 0,
-            device: None,
-            device_refits: 0,
-            device_fallbacks: 0,
-            device_fallback: false,
-            device_log: None,
-        })
-    }
-
     /// Advances from `t0` (the state's time) to `t0 + h` in equal substeps of at most
     /// `solver.step`, with the inputs held. On error the state is left at `t0`.
     pub fn step(
