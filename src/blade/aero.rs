@@ -11,8 +11,9 @@
 //! ([`PitchControls::pitch_at`]). Strip theory as in Hodges & Ormiston, NASA TN D-8192; its
 //! assumptions (linear lift, quasi-steady, no reverse flow, uniform inflow) in §1.
 
-use super::element::{Drive, Frame, PHI, U, V, W, interp};
+use super::element::{Drive, Frame};
 use super::error::BladeError;
+use super::section_kinematics::{PHI, U, V, W, interp};
 use crate::numerics::dual::{Over, Real, V3};
 use crate::numerics::hermite::Element;
 use serde::{Deserialize, Serialize};

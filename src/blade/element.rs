@@ -30,6 +30,7 @@
 use super::hub::HingeAxis;
 use super::kinematics::FrameMotion;
 use super::section::SectionProperties;
+use super::section_kinematics::{PHI, U, V, W, interp, section_kinematics};
 use crate::numerics::dual::{Over, Real, V3};
 use crate::numerics::hermite::Element;
 
@@ -167,19 +168,6 @@ impl Drive {
     }
 }
 
-pub const U: usize = 0;
-pub const V: usize = 1;
-pub const W: usize = 2;
-pub const PHI: usize = 3;
-
-#[inline(always)]
-pub(crate) fn interp<T: Real>(q: &[T; 16], field: usize, n: &[f64; 4]) -> T {
-    q[2 * field] * n[0]
-        + q[2 * field + 1] * n[1]
-        + q[8 + 2 * field] * n[2]
-        + q[9 + 2 * field] * n[3]
-}
-
 #[inline(always)]
 fn scatter<T: Real>(
     out: &mut [T; 16],
@@ -212,81 +200,6 @@ fn relative_acceleration<T: Over<F>, F: Real>(
         .plus(wr.crossed_by_v(&f.omega))
         .plus(rd.crossed_by_v(&f.omega).scale(2.0))
         .plus(rdd)
-}
-
-/// The kinematics of the section at one point, shared by forces and energies.
-struct SectionKinematics<T> {
-    c: T,
-    s: T,
-    rc: V3<T>,
-    rcd: V3<T>,
-    e2: V3<T>,
-    e3: V3<T>,
-    ed2: V3<T>,
-    ed3: V3<T>,
-}
-
-impl<T: Real> SectionKinematics<T> {
-    /// Second time derivatives of the section vectors `e2`, `e3`, from the section's angular
-    /// rate `p` and its derivative `pd`, and the slope rates and accelerations.
-    #[inline(always)]
-    fn second_derivatives(&self, p: T, pd: T, vd1: T, wd1: T, vdd1: T, wdd1: T) -> (V3<T>, V3<T>) {
-        let (c, s) = (self.c, self.s);
-        let pp = p * p;
-        let edd2 = V3::new(
-            -(vdd1 * c + wdd1 * s) + p * (vd1 * s - wd1 * c) + pd * self.e3.x + p * self.ed3.x,
-            -(pd * s) - pp * c,
-            pd * c - pp * s,
-        );
-        let edd3 = V3::new(
-            vdd1 * s - wdd1 * c + p * (vd1 * c + wd1 * s) - pd * self.e2.x - p * self.ed2.x,
-            pp * s - pd * c,
-            -(pd * s) - pp * c,
-        );
-        (edd2, edd3)
-    }
-}
-
-#[inline(always)]
-#[allow(clippy::too_many_arguments)]
-fn section_kinematics<T: Over<F>, F: Real>(
-    x: f64,
-    theta: F,
-    theta_rate: F,
-    u: T,
-    v: T,
-    w: T,
-    v1: T,
-    w1: T,
-    phi: T,
-    ud: T,
-    vd: T,
-    wd: T,
-    vd1: T,
-    wd1: T,
-    phid: T,
-) -> (SectionKinematics<T>, T) {
-    let (s, c) = (phi + theta).sin_cos();
-    let p = phid + theta_rate;
-    let e2x = -(v1 * c + w1 * s);
-    let e3x = v1 * s - w1 * c;
-    let e2 = V3::new(e2x, c, s);
-    let e3 = V3::new(e3x, -s, c);
-    let ed2 = V3::new(-(vd1 * c + wd1 * s) + p * e3x, -(p * s), p * c);
-    let ed3 = V3::new(vd1 * s - wd1 * c - p * e2x, -(p * c), -(p * s));
-    (
-        SectionKinematics {
-            c,
-            s,
-            rc: V3::new(u + x, v, w),
-            rcd: V3::new(ud, vd, wd),
-            e2,
-            e3,
-            ed2,
-            ed3,
-        },
-        p,
-    )
 }
 
 /// Internal plus inertial generalized forces of one element (external loads excluded):

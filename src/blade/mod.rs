@@ -34,6 +34,7 @@ mod model_tests;
 pub mod outputs;
 pub mod pitch_link;
 pub mod section;
+pub mod section_kinematics;
 pub mod solver;
 pub mod state;
 pub mod stations;

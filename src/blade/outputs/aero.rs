@@ -3,7 +3,8 @@
 use super::Snapshot;
 use super::loads::aero_at;
 use crate::blade::aero::section_loads;
-use crate::blade::element::{Drive, Frame, PHI, U, V, W, interp};
+use crate::blade::element::{Drive, Frame};
+use crate::blade::section_kinematics::{PHI, U, V, W, interp};
 use crate::blade::stations::{STATION_COUNT, station_x};
 use crate::blade::{BladeState, Structure};
 use crate::numerics::dual::V3;
