@@ -380,8 +380,8 @@ pub fn element_thrust_terms(
         let ka = p.half_rho_c * p.lift_slope * p.tip_factor(g.x, lambda);
         let f = &drive.frame;
         let wr = rc.crossed_by(&f.omega);
-        let ut = wr.y + rcd.y + f.velocity[1];
-        let vz = wr.z + rcd.z + f.velocity[2];
+        let ut = wr.y + rcd.y + f.velocity.y;
+        let vz = wr.z + rcd.z + f.velocity.z;
         t0 += g.weight * ka * ut * (theta_hat * ut - vz);
         t1 += g.weight * ka * ut * wr_tip;
     }

@@ -94,7 +94,7 @@ pub struct Drive {
     /// Uniform induced downwash `lambda Omega R` through the disk, m/s (aerodynamics).
     pub downwash: f64,
     /// The hub's Z axis (the shaft, up) in blade-frame components: the downwash's direction.
-    pub up: [f64; 3],
+    pub up: V3<f64>,
     /// The impedance control device's force on the horn tip (hub +Z, N) as an affine function
     /// of the tip's height `w` (m) and its rate `w'` (m/s) at the drive's instant:
     /// `[f0, kw, cw]`, `F = f0 + kw w + cw w'` (zero without the device).
@@ -109,7 +109,7 @@ impl Default for Drive {
             controls: [0.0; 3],
             pitch: [0.0; 3],
             downwash: 0.0,
-            up: [0.0, 0.0, 1.0],
+            up: V3::new(0.0, 0.0, 1.0),
             device_force: [0.0; 3],
         }
     }
@@ -141,16 +141,12 @@ impl<F: Real> Frame<F> {
         let a0 = drive.origin_acceleration();
         let up = drive.up;
         Self {
-            omega: V3::from_array(f.omega),
-            alpha: V3::from_array(f.alpha),
-            velocity: V3::from_array(f.velocity),
-            acceleration: V3::from_array(a0),
+            omega: V3::constant(f.omega),
+            alpha: V3::constant(f.alpha),
+            velocity: V3::constant(f.velocity),
+            acceleration: V3::constant(a0),
             pitch: drive.pitch.map(F::cst),
-            downwash: V3::from_array([
-                up[0] * drive.downwash,
-                up[1] * drive.downwash,
-                up[2] * drive.downwash,
-            ]),
+            downwash: V3::constant(up.scale(drive.downwash)),
             hinges: None,
         }
     }
@@ -158,13 +154,9 @@ impl<F: Real> Frame<F> {
 
 impl Drive {
     /// The acceleration of the frame origin minus gravity: the uniform part of `a`.
-    fn origin_acceleration(&self) -> [f64; 3] {
+    fn origin_acceleration(&self) -> V3<f64> {
         let f = &self.frame;
-        [
-            f.acceleration[0] - f.gravity[0],
-            f.acceleration[1] - f.gravity[1],
-            f.acceleration[2] - f.gravity[2],
-        ]
+        f.acceleration.minus(f.gravity)
     }
 }
 
@@ -383,14 +375,14 @@ pub fn element_energies(
             interp(qd, W, n1),
             interp(qd, PHI, n),
         );
-        let v0 = V3::new(f.velocity[0], f.velocity[1], f.velocity[2]);
+        let v0 = f.velocity;
         let tc = v0.plus(k.rc.crossed_by(&f.omega));
         let t2 = k.e2.crossed_by(&f.omega);
         let t3 = k.e3.crossed_by(&f.omega);
         e.relative_kinetic += g.weight * kin(k.rcd, k.ed2, k.ed3);
         e.transport_kinetic += g.weight * kin(tc, t2, t3);
         e.kinetic += g.weight * kin(tc.plus(k.rcd), t2.plus(k.ed2), t3.plus(k.ed3));
-        let gv = V3::new(f.gravity[0], f.gravity[1], f.gravity[2]);
+        let gv = f.gravity;
         e.gravity -= g.weight * (sc.m * gv.dot(k.rc) + sc.me * gv.dot(k.e2));
 
         let u1 = interp(q, U, n1);
@@ -492,9 +484,9 @@ pub fn point_state(
     let (edd2, edd3) = k.second_derivatives(p, pd, vd1, wd1, vdd1, wdd1);
     let rcdd = V3::new(interp(qdd, U, &n), interp(qdd, V, &n), interp(qdd, W, &n));
     let mut ac = relative_acceleration(f, k.rc, k.rcd, rcdd);
-    ac.x += a0[0];
-    ac.y += a0[1];
-    ac.z += a0[2];
+    ac.x += a0.x;
+    ac.y += a0.y;
+    ac.z += a0.z;
     let a2 = relative_acceleration(f, k.e2, k.ed2, edd2);
     let a3 = relative_acceleration(f, k.e3, k.ed3, edd3);
     let force = ac.scale(-sc.m).plus(a2.scale(-sc.me));

@@ -365,7 +365,7 @@ mod tests {
             t_dot: (t6(t + h) - t6(t - h)) / (2.0 * h),
             t_ddot: (t6(t + h) - t6(t) * 2.0 + t6(t - h)) / (h * h),
         };
-        let fd = motion.frame_motion([0.0, 0.0, 0.0]);
+        let fd = motion.frame_motion(V3::new(0.0, 0.0, 0.0));
         let d = |f: &dyn Fn(f64) -> f64| {
             (
                 f(t),
@@ -377,7 +377,8 @@ mod tests {
         let (b0, b1, b2) = d(&|s| angles(s).1);
         let (z0, z1, z2) = d(&|s| angles(s).2);
         let fr = blade_frame(&GEOMETRY, omega, omega_dot, [b0, b1, b2], [z0, z1, z2]);
-        let close = |a: [f64; 3], b: V3<f64>, what: &str| {
+        let close = |a: V3<f64>, b: V3<f64>, what: &str| {
+            let a = a.to_array();
             let scale = a.iter().fold(1.0f64, |m, v| m.max(v.abs()));
             for (x, y) in a.iter().zip([b.x, b.y, b.z]) {
                 assert!((x - y).abs() < 1e-5 * scale, "{what}: {a:?} vs {b:?}");
@@ -408,14 +409,14 @@ mod tests {
             root_beyond_lag_hinge: 0.1,
         };
         let fr = blade_frame(&g, 206.0, 20.6, [0.0; 3], [0.0; 3]);
-        let hl = RigidMotion::hingeless(0.0, 206.0, 20.6, 0.1).frame_motion([0.0; 3]);
+        let hl = RigidMotion::hingeless(0.0, 206.0, 20.6, 0.1).frame_motion(V3::default());
         for (a, b) in [
             (hl.omega, fr.omega),
             (hl.alpha, fr.alpha),
             (hl.velocity, fr.velocity),
             (hl.acceleration, fr.acceleration),
         ] {
-            for (x, y) in a.iter().zip([b.x, b.y, b.z]) {
+            for (x, y) in a.to_array().iter().zip([b.x, b.y, b.z]) {
                 assert!((x - y).abs() < 1e-12 * (1.0 + x.abs()), "{a:?} vs {b:?}");
             }
         }

@@ -11,6 +11,7 @@
 //! The articulated hub is the same chain with the hinge angles as extra degrees of freedom
 //! ([`dh_matrix`], [`seed_t6`]).
 
+use crate::numerics::dual::V3;
 use nalgebra::{Matrix3, Matrix4, Vector3};
 use serde::{Deserialize, Serialize};
 
@@ -26,15 +27,15 @@ pub struct RigidMotion {
 #[derive(Clone, Copy, Debug, PartialEq, Default, Serialize, Deserialize)]
 pub struct FrameMotion {
     /// Body angular velocity omega, rad/s.
-    pub omega: [f64; 3],
+    pub omega: V3<f64>,
     /// Body angular acceleration, rad/s^2.
-    pub alpha: [f64; 3],
+    pub alpha: V3<f64>,
     /// Velocity of the frame origin, m/s.
-    pub velocity: [f64; 3],
+    pub velocity: V3<f64>,
     /// Acceleration of the frame origin, m/s^2.
-    pub acceleration: [f64; 3],
+    pub acceleration: V3<f64>,
     /// Gravity in blade-frame components, m/s^2 (zero when gravity is off).
-    pub gravity: [f64; 3],
+    pub gravity: V3<f64>,
 }
 
 impl RigidMotion {
@@ -48,7 +49,7 @@ impl RigidMotion {
     /// Body-frame angular velocity and acceleration and origin motion:
     /// `W = R^T R'` (skew, omega), `R^T R'' = W' + W W` (so alpha from `W'`),
     /// `v0 = R^T d'`, `a0 = R^T d''`. `gravity_hub` is gravity in hub components.
-    pub fn frame_motion(&self, gravity_hub: [f64; 3]) -> FrameMotion {
+    pub fn frame_motion(&self, gravity_hub: V3<f64>) -> FrameMotion {
         let r = Self::rotation(&self.t);
         let rt = r.transpose();
         let w = rt * Self::rotation(&self.t_dot);
@@ -56,21 +57,21 @@ impl RigidMotion {
         let wdot = w2 - w * w;
         let v0 = rt * Self::translation(&self.t_dot);
         let a0 = rt * Self::translation(&self.t_ddot);
-        let g = rt * Vector3::from(gravity_hub);
+        let g = rt * Vector3::new(gravity_hub.x, gravity_hub.y, gravity_hub.z);
         // Skew parts (averaged, for rounding).
         let vee = |m: &Matrix3<f64>| {
-            [
+            V3::new(
                 0.5 * (m[(2, 1)] - m[(1, 2)]),
                 0.5 * (m[(0, 2)] - m[(2, 0)]),
                 0.5 * (m[(1, 0)] - m[(0, 1)]),
-            ]
+            )
         };
         FrameMotion {
             omega: vee(&w),
             alpha: vee(&wdot),
-            velocity: [v0.x, v0.y, v0.z],
-            acceleration: [a0.x, a0.y, a0.z],
-            gravity: [g.x, g.y, g.z],
+            velocity: V3::new(v0.x, v0.y, v0.z),
+            acceleration: V3::new(a0.x, a0.y, a0.z),
+            gravity: V3::new(g.x, g.y, g.z),
         }
     }
 
@@ -286,8 +287,11 @@ mod tests {
         // omega = (0, 0, Omega), alpha = (0, 0, Omega_dot), origin acceleration
         // = centripetal -Omega^2 e along x and Euler Omega_dot e along y.
         let m = RigidMotion::hingeless(0.7, 30.0, 5.0, 0.2);
-        let f = m.frame_motion([0.0, 0.0, -9.81]);
-        let close = |a: [f64; 3], b: [f64; 3]| (0..3).all(|i| (a[i] - b[i]).abs() < 1e-11);
+        let f = m.frame_motion(V3::new(0.0, 0.0, -9.81));
+        let close = |a: V3<f64>, b: [f64; 3]| {
+            let a = a.to_array();
+            (0..3).all(|i| (a[i] - b[i]).abs() < 1e-11)
+        };
         assert!(close(f.omega, [0.0, 0.0, 30.0]), "{:?}", f.omega);
         assert!(close(f.alpha, [0.0, 0.0, 5.0]), "{:?}", f.alpha);
         assert!(close(f.velocity, [0.0, 6.0, 0.0]));

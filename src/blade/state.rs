@@ -6,6 +6,7 @@ use super::BladeError;
 use super::element::Drive;
 use super::kinematics::FrameMotion;
 use crate::device::DeviceState;
+use crate::numerics::dual::V3;
 
 /// The state the iteration matrix was built from.
 #[derive(Clone, Debug, PartialEq)]
@@ -79,32 +80,33 @@ const FRAME_LEN: usize = 23;
 
 fn frame_to(d: &Drive, out: &mut Vec<f64>) {
     let f = &d.frame;
-    out.extend_from_slice(&f.omega);
-    out.extend_from_slice(&f.alpha);
-    out.extend_from_slice(&f.velocity);
-    out.extend_from_slice(&f.acceleration);
-    out.extend_from_slice(&f.gravity);
+    out.extend_from_slice(&f.omega.to_array());
+    out.extend_from_slice(&f.alpha.to_array());
+    out.extend_from_slice(&f.velocity.to_array());
+    out.extend_from_slice(&f.acceleration.to_array());
+    out.extend_from_slice(&f.gravity.to_array());
     out.extend_from_slice(&d.rotor);
-    out.extend_from_slice(&d.up);
+    out.extend_from_slice(&d.up.to_array());
     out.extend_from_slice(&d.controls);
 }
 
 /// The drive of [`frame_to`]'s values, the pitch and the downwash.
 fn drive_from(s: &[f64], pitch: [f64; 3], downwash: f64) -> Drive {
     let a = |i: usize| [s[i], s[i + 1], s[i + 2]];
+    let v = |i: usize| V3::new(s[i], s[i + 1], s[i + 2]);
     Drive {
         frame: FrameMotion {
-            omega: a(0),
-            alpha: a(3),
-            velocity: a(6),
-            acceleration: a(9),
-            gravity: a(12),
+            omega: v(0),
+            alpha: v(3),
+            velocity: v(6),
+            acceleration: v(9),
+            gravity: v(12),
         },
         rotor: [s[15], s[16]],
         controls: a(20),
         pitch,
         downwash,
-        up: a(17),
+        up: v(17),
         device_force: [0.0; 3],
     }
 }

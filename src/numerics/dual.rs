@@ -216,11 +216,11 @@ impl<T: Real> V3<T> {
     }
     /// `w x self` with a constant `w`.
     #[inline(always)]
-    pub fn crossed_by(self, w: &[f64; 3]) -> Self {
+    pub fn crossed_by(self, w: &V3<f64>) -> Self {
         Self::new(
-            self.z * w[1] - self.y * w[2],
-            self.x * w[2] - self.z * w[0],
-            self.y * w[0] - self.x * w[1],
+            self.z * w.y - self.y * w.z,
+            self.x * w.z - self.z * w.x,
+            self.y * w.x - self.x * w.y,
         )
     }
     /// `w x self` with `w` of the frame's scalar.
@@ -251,10 +251,15 @@ impl<T: Real> V3<T> {
     {
         Self::new(self.x - o.x, self.y - o.y, self.z - o.z)
     }
-    /// A constant vector.
+    /// A constant vector: `a` in this scalar.
     #[inline(always)]
-    pub fn from_array(a: [f64; 3]) -> Self {
-        Self::new(T::cst(a[0]), T::cst(a[1]), T::cst(a[2]))
+    pub fn constant(a: V3<f64>) -> Self {
+        Self::new(T::cst(a.x), T::cst(a.y), T::cst(a.z))
+    }
+    /// The components `[x, y, z]`.
+    #[inline(always)]
+    pub fn to_array(self) -> [T; 3] {
+        [self.x, self.y, self.z]
     }
     /// `self x o`.
     #[inline(always)]
@@ -264,6 +269,20 @@ impl<T: Real> V3<T> {
             self.z * o.x - self.x * o.z,
             self.x * o.y - self.y * o.x,
         )
+    }
+}
+
+/// Serialized as the array `[x, y, z]` (the form the frame's motion had as arrays).
+impl serde::Serialize for V3<f64> {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        self.to_array().serialize(serializer)
+    }
+}
+
+impl<'de> serde::Deserialize<'de> for V3<f64> {
+    fn deserialize<D: serde::Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        let [x, y, z] = <[f64; 3]>::deserialize(deserializer)?;
+        Ok(Self::new(x, y, z))
     }
 }
 
@@ -285,7 +304,7 @@ mod tests {
     #[test]
     fn cross_product_by_constant() {
         let r = V3::new(1.0, 2.0, 3.0);
-        let w = [0.0, 0.0, 2.0];
+        let w = V3::new(0.0, 0.0, 2.0);
         let c = r.crossed_by(&w); // w x r = (-2*2, 2*1, 0)
         assert_eq!((c.x, c.y, c.z), (-4.0, 2.0, 0.0));
     }

@@ -9,7 +9,7 @@ use crate::blade::hub::{ArticulatedHub, HubGeometry, blade_frame};
 use crate::blade::kinematics::FrameMotion;
 use crate::blade::pitch_link::{HornHeightJet, PitchLinkGeometry};
 use crate::device::{DeviceParameters, Swashplate};
-use crate::numerics::dual::{Real, V3};
+use crate::numerics::dual::Real;
 
 /// What holds the blade root's pitch.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -161,15 +161,14 @@ pub(super) fn set_hinged_frame(
     theta: [f64; 3],
 ) {
     let b = blade_frame(geometry, drive.rotor[0], drive.rotor[1], beta, zeta);
-    let arr = |v: V3<f64>| [v.x, v.y, v.z];
     drive.frame = FrameMotion {
-        omega: arr(b.omega),
-        alpha: arr(b.alpha),
-        velocity: arr(b.velocity),
-        acceleration: arr(b.acceleration),
-        gravity: arr(b.up.scale(-gravity)),
+        omega: b.omega,
+        alpha: b.alpha,
+        velocity: b.velocity,
+        acceleration: b.acceleration,
+        gravity: b.up.scale(-gravity),
     };
-    drive.up = arr(b.up);
+    drive.up = b.up;
     match pitch {
         RootPitch::Controls => {}
         RootPitch::Link(link) => {

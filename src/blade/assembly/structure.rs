@@ -211,16 +211,16 @@ impl Structure {
             self.root_offset
         };
         let mut d = Drive {
-            frame: RigidMotion::hingeless(psi, omega, omega_dot, root).frame_motion([
+            frame: RigidMotion::hingeless(psi, omega, omega_dot, root).frame_motion(V3::new(
                 0.0,
                 0.0,
                 -self.gravity,
-            ]),
+            )),
             rotor: [omega, omega_dot],
             controls: pitch,
             pitch,
             downwash: 0.0,
-            up: [0.0, 0.0, 1.0],
+            up: V3::new(0.0, 0.0, 1.0),
             device_force: [0.0; 3],
         };
         if self.hub.is_some() {
@@ -505,7 +505,7 @@ impl Structure {
     /// forces in play (centrifugal, Euler, gravity, external), N.
     pub fn rounding_floor(&self, drive: &Drive, f_ext_max: f64) -> f64 {
         let f = &drive.frame;
-        let norm = |v: &[f64; 3]| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+        let norm = |v: &V3<f64>| (v.x * v.x + v.y * v.y + v.z * v.z).sqrt();
         let w = norm(&f.omega);
         let r = self.length + self.root_offset;
         let accel = w * w * r + norm(&f.alpha) * r + norm(&f.acceleration) + norm(&f.gravity);

@@ -64,7 +64,7 @@ pub fn aero_outputs(structure: &Structure, state: &BladeState, drive: &Drive) ->
             let tip = a.tip_factor(g.x, lambda);
             let [fy, fz, _] = section_loads(&a, &frame, tip, th, rc, rcd);
             // Along the shaft (the blade frame's z when the blade is not flapped).
-            thrust += g.weight * (fy * drive.up[1] + fz * drive.up[2]);
+            thrust += g.weight * (fy * drive.up.y + fz * drive.up.z);
             torque -= g.weight * fy * (a.root_offset + rc.x);
         }
     }

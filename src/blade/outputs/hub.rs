@@ -122,7 +122,7 @@ pub(super) fn pitch_link_outputs(
     let (s, c) = t.sin_cos();
     let r = [-bearing_to_root, sd * c, sd * s];
     let up = drive.up;
-    let arm = r[1] * up[2] - r[2] * up[1];
+    let arm = r[1] * up.z - r[2] * up.y;
     if arm != 0.0 {
         out.force = root_torque / arm;
     }

@@ -71,8 +71,8 @@ impl Integrator {
     /// count and rebuilt the matrix that often on fine meshes; with the bending term it is
     /// largest at `l^4 = 12 EI beta h^2 / m` and bounded whatever the mesh.
     pub(super) fn speed_drift(&self, st: &Structure, from: &Drive, to: &Drive, dt: f64) -> f64 {
-        let w0 = from.frame.omega;
-        let w1 = to.frame.omega;
+        let w0 = from.frame.omega.to_array();
+        let w1 = to.frame.omega.to_array();
         let dw =
             ((w1[0] - w0[0]).powi(2) + (w1[1] - w0[1]).powi(2) + (w1[2] - w0[2]).powi(2)).sqrt();
         let n0: f64 = w0.iter().map(|v| v * v).sum();
