@@ -61,6 +61,7 @@
 
 use super::error::BladeError;
 use super::kinematics::seed_t6;
+use crate::numerics::dual::V3;
 use nalgebra::{Matrix3, Matrix4, Vector3, Vector4};
 use serde::{Deserialize, Serialize};
 
@@ -126,9 +127,14 @@ impl Coordinate {
 /// hub frame, in hub components.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PointMotion {
-    pub position: Vector3<f64>,
-    pub velocity: Vector3<f64>,
-    pub acceleration: Vector3<f64>,
+    pub position: V3<f64>,
+    pub velocity: V3<f64>,
+    pub acceleration: V3<f64>,
+}
+
+/// The chain's 3-vector of a point computed with the jet's matrices.
+fn point(v: Vector3<f64>) -> V3<f64> {
+    V3::new(v.x, v.y, v.z)
 }
 
 /// Pitch held by the link, as a function of `x = (beta, zeta, z_s)`.
@@ -242,8 +248,8 @@ impl PitchLinkGeometry {
 
     /// The horn tip (pitch-link attachment) in the rotating hub frame, m, at flap `beta`, lag
     /// `zeta` and pitch `theta` (rad).
-    pub fn horn_point(&self, beta: f64, zeta: f64, theta: f64) -> Vector3<f64> {
-        self.jet(beta, zeta, theta).position
+    pub fn horn_point(&self, beta: f64, zeta: f64, theta: f64) -> V3<f64> {
+        point(self.jet(beta, zeta, theta).position)
     }
 
     /// The horn tip's height `Z` (hub Z, m) at flap `beta`, lag `zeta` and pitch `theta` (rad),
@@ -281,9 +287,9 @@ impl PitchLinkGeometry {
             }
         }
         PointMotion {
-            position: jet.position,
-            velocity: jet.gradient * Vector3::from(qd),
-            acceleration,
+            position: point(jet.position),
+            velocity: point(jet.gradient * Vector3::from(qd)),
+            acceleration: point(acceleration),
         }
     }
 
@@ -403,6 +409,11 @@ impl PitchLinkGeometry {
 mod tests {
     use super::*;
 
+    /// A chain vector in nalgebra's form, for the tests' differences and norms.
+    fn na(v: V3<f64>) -> Vector3<f64> {
+        Vector3::new(v.x, v.y, v.z)
+    }
+
     fn geometry(horn_side: HornSide) -> PitchLinkGeometry {
         PitchLinkGeometry {
             flap_hinge_offset: 0.05,
@@ -454,8 +465,8 @@ mod tests {
                 l * z.sin() + sd * t.cos() * z.cos(),
                 sd * t.sin(),
             );
-            assert!((g.horn_point(b, 0.0, t) - flap).norm() < 1e-15);
-            assert!((g.horn_point(0.0, z, t) - lag).norm() < 1e-15);
+            assert!((na(g.horn_point(b, 0.0, t)) - flap).norm() < 1e-15);
+            assert!((na(g.horn_point(0.0, z, t)) - lag).norm() < 1e-15);
         }
     }
 
@@ -479,12 +490,16 @@ mod tests {
             };
             for &t in &[0.0, 0.37, 1.1] {
                 let m = motion(t);
-                let v = central(|t| motion(t).position, t, 1e-5);
-                let a = central(|t| motion(t).velocity, t, 1e-5);
-                assert!((v - m.velocity).norm() < 1e-8, "{v} vs {}", m.velocity);
+                let v = central(|t| na(motion(t).position), t, 1e-5);
+                let a = central(|t| na(motion(t).velocity), t, 1e-5);
                 assert!(
-                    (a - m.acceleration).norm() < 1e-8,
-                    "{a} vs {}",
+                    (v - na(m.velocity)).norm() < 1e-8,
+                    "{v} vs {:?}",
+                    m.velocity
+                );
+                assert!(
+                    (a - na(m.acceleration)).norm() < 1e-8,
+                    "{a} vs {:?}",
                     m.acceleration
                 );
             }
@@ -586,7 +601,7 @@ mod tests {
             horn_length: 0.05,
             horn_side: HornSide::LeadingEdge,
         };
-        assert!((g.horn_point(0.0, 0.0, 0.0) - Vector3::new(0.0, 0.05, 0.0)).norm() < 1e-16);
+        assert!((na(g.horn_point(0.0, 0.0, 0.0)) - Vector3::new(0.0, 0.05, 0.0)).norm() < 1e-16);
         let sol = g.solve_pitch(0.0, 0.0, 0.02).unwrap();
         assert!((sol.theta - 0.4f64.asin()).abs() < 1e-15);
         let expect = Vector3::new(0.0, 0.0, 1.0 / (0.05 * sol.theta.cos()));
@@ -594,7 +609,7 @@ mod tests {
         assert_eq!(g.pitch_flap_coupling(0.0, 0.3), 0.0);
         // The seed geometry at zero angles: the horn tip at (E* + F + L, d, 0), theta_c = 0.
         let g = geometry(HornSide::LeadingEdge);
-        let p = g.horn_point(0.0, 0.0, 0.0);
+        let p = na(g.horn_point(0.0, 0.0, 0.0));
         assert!((p - Vector3::new(0.12, 0.05, 0.0)).norm() < 1e-16);
         assert!(g.swashplate_height(0.0).abs() < 1e-17);
         assert!((g.swashplate_height(0.2) - 0.05 * 0.2f64.sin()).abs() < 1e-17);
