@@ -1,9 +1,9 @@
 //! What drives the blade over a step: the one input channel (rotor speed, pitch controls,
 //! external loads, an external swashplate's motion).
 
-use super::STATION_COUNT;
 use super::aero::PitchControls;
 use super::kinematics::RotorSpeed;
+use super::stations::StationTable;
 use serde::{Deserialize, Serialize};
 
 /// External loads in blade-frame directions (fixed, not following the deformation).
@@ -13,11 +13,12 @@ pub struct ExternalLoads {
     pub tip_flap: f64,
     /// Tip force along blade y (lag, toward the leading edge), N (`tip.force_lag`).
     pub tip_lag: f64,
-    /// Distributed loads per unit length at the stations x/R = k/10, linearly interpolated:
-    /// flap (N/m, `station[k].load_flap`), lag (N/m), pitch moment about the elastic axis (N m/m).
-    pub station_flap: [f64; STATION_COUNT],
-    pub station_lag: [f64; STATION_COUNT],
-    pub station_pitch: [f64; STATION_COUNT],
+    /// Distributed loads per unit length on the station grid ([`stations`](super::stations)),
+    /// linearly interpolated between stations: flap (N/m, `station[k].load_flap`), lag (N/m),
+    /// pitch moment about the elastic axis (N m/m).
+    pub station_flap: StationTable,
+    pub station_lag: StationTable,
+    pub station_pitch: StationTable,
 }
 
 /// What drives the blade over a step, held over it.

@@ -9,6 +9,11 @@ pub const STATION_COUNT: usize = 11;
 /// A value at each station (the unit is the quantity's).
 pub type StationTable = [f64; STATION_COUNT];
 
+/// The spanwise fraction x/R of station `k` (the grid the variables' descriptions name).
+pub fn station_fraction(k: usize) -> f64 {
+    k as f64 / (STATION_COUNT - 1) as f64
+}
+
 /// Position of station `k` on a blade of `length` (m), m from the root.
 pub fn station_x(length: f64, k: usize) -> f64 {
     length * k as f64 / (STATION_COUNT - 1) as f64
@@ -40,5 +45,10 @@ mod tests {
         assert!((interpolate(&table, length, mid) - 12.5).abs() < 1e-12);
         assert_eq!(interpolate(&table, length, -1.0), table[0]);
         assert_eq!(interpolate(&table, length, 3.0), table[STATION_COUNT - 1]);
+        // The fractions are the grid's x/R = k/10, bit for bit.
+        for k in 0..STATION_COUNT {
+            assert_eq!(station_fraction(k), k as f64 / 10.0);
+            assert_eq!(station_x(1.0, k), station_fraction(k));
+        }
     }
 }

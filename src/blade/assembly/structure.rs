@@ -14,10 +14,8 @@ use crate::blade::element::{Drive, Frame, SectionConstants, element_forces};
 use crate::blade::hub::{ArticulatedHub, HingeAxis, HubGeometry, blade_frame};
 use crate::blade::kinematics::RigidMotion;
 use crate::blade::pitch_link::{HornHeightJet, PitchLinkGeometry};
-use crate::blade::stations;
-use crate::blade::{
-    BladeConfig, BladeInputs, BladeState, ExternalLoads, STANDARD_GRAVITY, STATION_COUNT,
-};
+use crate::blade::stations::{self, StationTable};
+use crate::blade::{BladeConfig, BladeInputs, BladeState, ExternalLoads, STANDARD_GRAVITY};
 use crate::numerics::dual::{Real, V3};
 use crate::numerics::hermite::Element;
 
@@ -442,9 +440,8 @@ impl Structure {
         let tip = DOF_PER_NODE * self.elements.len();
         out[tip + 2] += loads.tip_lag;
         out[tip + 4] += loads.tip_flap;
-        let interp =
-            |table: &[f64; STATION_COUNT], x: f64| stations::interpolate(table, self.length, x);
-        let any = |t: &[f64; STATION_COUNT]| t.iter().any(|v| *v != 0.0);
+        let interp = |table: &StationTable, x: f64| stations::interpolate(table, self.length, x);
+        let any = |t: &StationTable| t.iter().any(|v| *v != 0.0);
         self.add_hinge_moments(
             |x| {
                 (
