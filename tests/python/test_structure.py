@@ -29,13 +29,24 @@ def test_the_checker_sees_a_path_written_out_and_a_circle():
     assert check.circles(edges) == [[("a",), ("b",)]]
 
 
-@pytest.mark.xfail(strict=True, reason="known debt (issue 11): root <-> structure, the solver's impl blocks "
-                   "(device_coupling <-> newton <-> stepper), rotor_blade table <-> table_io")
+def _in_physics(module: str) -> bool:
+    return module.split("::")[0] in ("blade", "numerics")
+
+
+def test_no_circle_of_files_in_the_blade_and_the_numerics(report):
+    assert [c for c in report["circles"] if any(_in_physics(m) for m in c)] == []
+
+
+@pytest.mark.xfail(strict=True, reason="known debt (issue 11): rotor_blade table <-> table_io")
 def test_no_circle_of_files(report):
     assert report["circles"] == []
 
 
-@pytest.mark.xfail(strict=True, reason="known debt (issue 11): src/fmi/abi.rs (971 lines), src/blade/element.rs "
-                   "(623), src/models/rotor_blade/table.rs (609)")
+def test_no_file_over_600_lines_in_the_blade_and_the_numerics(report):
+    assert [(n, f) for n, f in report["oversized"] if f.startswith(("src/blade/", "src/numerics/"))] == []
+
+
+@pytest.mark.xfail(strict=True, reason="known debt (issue 11): src/fmi/abi.rs (971 lines), "
+                   "src/models/rotor_blade/table.rs (609)")
 def test_no_file_over_600_lines(report):
     assert report["oversized"] == []
