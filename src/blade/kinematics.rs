@@ -1,4 +1,4 @@
-//! Frames and hub kinematics (MODEL.md section 2; seed Table 1, Appendix A).
+//! Frames and hub kinematics (theory/kinematics.md §1-§3, §5; seed Table 1, Appendix A).
 //!
 //! The blade frame (x outboard along the undeformed elastic axis, y toward the leading edge,
 //! z up) is carried by a rigid transform `T(t)` from the hub frame (X aft, Y starboard, Z up).
@@ -182,7 +182,7 @@ pub fn seed_t6(psi: f64, beta: f64, zeta: f64, e_star: f64, f: f64, l_plus_p: f6
 }
 
 /// The rotor-speed start-up of the seed: constant angular acceleration from rest, then
-/// constant speed (MODEL.md section 7: 20.6 rad/s^2 for 10 s).
+/// constant speed (theory/kinematics.md §5: 20.6 rad/s^2 for 10 s).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct SpinUp {
     /// rad/s^2 (`rotor.spinup_acceleration`).
