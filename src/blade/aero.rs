@@ -11,8 +11,9 @@
 //! ([`PitchControls::pitch_at`]). Strip theory as in Hodges & Ormiston, NASA TN D-8192; its
 //! assumptions (linear lift, quasi-steady, no reverse flow, uniform inflow) in §1.
 
-use super::element::{Drive, Frame, PHI, U, V, W, interp};
+use super::element::{Drive, Frame};
 use super::error::BladeError;
+use super::section_kinematics::{PHI, U, V, W, interp};
 use crate::numerics::dual::{Over, Real, V3};
 use crate::numerics::hermite::Element;
 use serde::{Deserialize, Serialize};
@@ -379,8 +380,8 @@ pub fn element_thrust_terms(
         let ka = p.half_rho_c * p.lift_slope * p.tip_factor(g.x, lambda);
         let f = &drive.frame;
         let wr = rc.crossed_by(&f.omega);
-        let ut = wr.y + rcd.y + f.velocity[1];
-        let vz = wr.z + rcd.z + f.velocity[2];
+        let ut = wr.y + rcd.y + f.velocity.y;
+        let vz = wr.z + rcd.z + f.velocity.z;
         t0 += g.weight * ka * ut * (theta_hat * ut - vz);
         t1 += g.weight * ka * ut * wr_tip;
     }

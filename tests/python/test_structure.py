@@ -29,12 +29,9 @@ def test_the_checker_sees_a_path_written_out_and_a_circle():
     assert check.circles(edges) == [[("a",), ("b",)]]
 
 
-@pytest.mark.xfail(strict=True, reason="known debt (issue 11): root <-> structure, the solver's impl blocks "
-                   "(device_coupling <-> newton <-> stepper)")
 def test_no_circle_of_files(report):
     assert report["circles"] == []
 
 
-@pytest.mark.xfail(strict=True, reason="known debt (issue 11): src/blade/element.rs (623)")
 def test_no_file_over_600_lines(report):
     assert report["oversized"] == []

@@ -3,7 +3,8 @@
 use super::Snapshot;
 use super::loads::aero_at;
 use crate::blade::aero::section_loads;
-use crate::blade::element::{Drive, Frame, PHI, U, V, W, interp};
+use crate::blade::element::{Drive, Frame};
+use crate::blade::section_kinematics::{PHI, U, V, W, interp};
 use crate::blade::stations::{STATION_COUNT, station_x};
 use crate::blade::{BladeState, Structure};
 use crate::numerics::dual::V3;
@@ -63,7 +64,7 @@ pub fn aero_outputs(structure: &Structure, state: &BladeState, drive: &Drive) ->
             let tip = a.tip_factor(g.x, lambda);
             let [fy, fz, _] = section_loads(&a, &frame, tip, th, rc, rcd);
             // Along the shaft (the blade frame's z when the blade is not flapped).
-            thrust += g.weight * (fy * drive.up[1] + fz * drive.up[2]);
+            thrust += g.weight * (fy * drive.up.y + fz * drive.up.z);
             torque -= g.weight * fy * (a.root_offset + rc.x);
         }
     }
