@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ImpedanceDeviceUnlocked" guid="{088eea2b-7b90-4b10-1abd-d64419803ee2}" description="ImpedanceDevice preset to device.mode = unlocked (the contact always open), for importers such as OSP libcosim that cannot set Enumerations" generationTool="RotorBlade fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ImpedanceDeviceUnlocked" guid="{57a957ca-0d42-047f-d497-c06a018214e9}" description="ImpedanceDevice preset to device.mode = unlocked (the contact always open), for importers such as OSP libcosim that cannot set Enumerations" generationTool="RotorBlade fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ImpedanceDeviceUnlocked" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -61,35 +61,35 @@
     <ScalarVariable name="device.mode" valueReference="0" description="Friction contact mode: unlocked, locked or switched (state-switch law)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="DeviceMode" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="device.actuating_mass" valueReference="1" description="Actuating mass m_a (seed Eq. 14); must be &gt; 0" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0" start="0.25"/>
+    <ScalarVariable name="device.actuating_mass" valueReference="1" description="Actuating mass m_a (seed Eq. 14)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0.001" max="100" start="0.25"/>
     </ScalarVariable>
-    <ScalarVariable name="device.controlled_mass" valueReference="2" description="Controlled mass m_c, the swashplate's share (seed Eq. 14); must be &gt; 0" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0" start="1"/>
+    <ScalarVariable name="device.controlled_mass" valueReference="2" description="Controlled mass m_c, the swashplate's share (seed Eq. 14)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0.001" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="device.k1" valueReference="3" description="Spring k1 from the pitch horn to the controlled mass (swashplate); must be &gt; 0" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="0" start="120000"/>
+    <ScalarVariable name="device.k1" valueReference="3" description="Spring k1 from the pitch horn to the controlled mass (swashplate)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e10" start="120000"/>
     </ScalarVariable>
-    <ScalarVariable name="device.k2" valueReference="4" description="Spring k2 from the pitch horn to the actuating mass; must be &gt; 0" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="0" start="2200000"/>
+    <ScalarVariable name="device.k2" valueReference="4" description="Spring k2 from the pitch horn to the actuating mass" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e10" start="2200000"/>
     </ScalarVariable>
     <ScalarVariable name="device.c1" valueReference="5" description="Viscous damper c1 beside k1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" min="0" start="10"/>
+      <Real unit="N.s/m" min="0" max="100000" start="10"/>
     </ScalarVariable>
     <ScalarVariable name="device.c2" valueReference="6" description="Viscous damper c2 beside k2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" min="0" start="20"/>
+      <Real unit="N.s/m" min="0" max="100000" start="20"/>
     </ScalarVariable>
     <ScalarVariable name="device.friction_capacity" valueReference="7" description="Friction capacity F_max = mu N of the piezo-clamped contact" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0" start="200"/>
     </ScalarVariable>
     <ScalarVariable name="device.min_dwell" valueReference="8" description="Minimum time between two switches of the state-switch law (anti-chattering)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0" start="1e-4"/>
+      <Real unit="s" min="1e-6" max="1" start="1e-4"/>
     </ScalarVariable>
     <ScalarVariable name="device.support_stiffness" valueReference="9" description="Support spring k_s from the controlled mass (swashplate) to the frame, the servo stiffness; rest at swashplate.position = 0 (0: none, the seed's floating swashplate)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="0" start="0"/>
+      <Real unit="N/m" min="0" max="1e10" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="device.support_damping" valueReference="10" description="Viscous damper c_s beside the support spring" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" min="0" start="0"/>
+      <Real unit="N.s/m" min="0" max="100000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="excitation.mode" valueReference="11" description="Source of the pitch-horn motion: inputs or built-in harmonic" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="ExcitationMode" start="2"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RotorBlade" guid="{54f78260-242f-7341-c3f7-85f3b862123d}" description="Rotating elastic helicopter blade: nonlinear flap-lag-torsion-extension (Hodges-Dowell), finite elements, generalized-alpha" generationTool="RotorBlade fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RotorBlade" guid="{d0550b37-ba03-2096-4135-60c341b590b7}" description="Rotating elastic helicopter blade: nonlinear flap-lag-torsion-extension (Hodges-Dowell), finite elements, generalized-alpha" generationTool="RotorBlade fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RotorBlade" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -143,79 +143,79 @@
   <DefaultExperiment startTime="0" stopTime="15" stepSize="0.001"/>
   <ModelVariables>
     <ScalarVariable name="blade.length" valueReference="0" description="Blade length R from the root to the tip (seed: 1.1 m)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" max="100" start="1.1"/>
+      <Real unit="m" min="0.1" max="20" start="1.1"/>
     </ScalarVariable>
     <ScalarVariable name="blade.mass_per_length" valueReference="1" description="Mass per unit length m (seed Appendix C)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg/m" min="1e-9" start="0.5788"/>
+      <Real unit="kg/m" min="0.001" max="10000" start="0.5788"/>
     </ScalarVariable>
     <ScalarVariable name="blade.EI_flap" valueReference="2" description="Flap bending stiffness EI_y' (seed Appendix C: 10.56 N m^2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m2" min="1e-9" start="10.56"/>
+      <Real unit="N.m2" min="0.001" max="1e9" start="10.56"/>
     </ScalarVariable>
     <ScalarVariable name="blade.EI_lag" valueReference="3" description="Lag (chordwise) bending stiffness EI_z'" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m2" min="1e-9" start="5988"/>
+      <Real unit="N.m2" min="0.001" max="1e9" start="5988"/>
     </ScalarVariable>
     <ScalarVariable name="blade.GJ" valueReference="4" description="Torsional stiffness GJ" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m2" min="1e-9" start="304.7"/>
+      <Real unit="N.m2" min="0.001" max="1e9" start="304.7"/>
     </ScalarVariable>
     <ScalarVariable name="blade.EA" valueReference="5" description="Axial stiffness EA (E = 73.1 GPa times the seed's A)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" min="1e-9" start="1.52779e7"/>
+      <Real unit="N" min="1" max="1e11" start="1.52779e7"/>
     </ScalarVariable>
     <ScalarVariable name="blade.k_m1_sq" valueReference="6" description="Thickness-wise mass radius of gyration squared k_m1^2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m2" min="0" start="7.217e-7"/>
+      <Real unit="m2" min="0" max="1" start="7.217e-7"/>
     </ScalarVariable>
     <ScalarVariable name="blade.k_m2_sq" valueReference="7" description="Chordwise mass radius of gyration squared k_m2^2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m2" min="0" start="4.094e-4"/>
+      <Real unit="m2" min="0" max="1" start="4.094e-4"/>
     </ScalarVariable>
     <ScalarVariable name="blade.k_A_sq" valueReference="8" description="Polar radius of gyration of the area k_A^2 (trapeze effect)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m2" min="0" start="4.101e-4"/>
+      <Real unit="m2" min="0" max="1" start="4.101e-4"/>
     </ScalarVariable>
     <ScalarVariable name="blade.cg_offset" valueReference="9" description="Centre-of-mass offset e ahead of the elastic axis" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="1.722e-12"/>
+      <Real unit="m" min="-1" max="1" start="1.722e-12"/>
     </ScalarVariable>
     <ScalarVariable name="blade.tension_axis_offset" valueReference="10" description="Tension-axis offset e_A ahead of the elastic axis" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="1.053e-11"/>
+      <Real unit="m" min="-1" max="1" start="1.053e-11"/>
     </ScalarVariable>
     <ScalarVariable name="blade.EB1" valueReference="11" description="Section constant E B1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m4" min="0" start="6.90064"/>
+      <Real unit="N.m4" min="0" max="1e9" start="6.90064"/>
     </ScalarVariable>
     <ScalarVariable name="blade.EB2" valueReference="12" description="Section constant E B2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m3" start="3387.4539999999997"/>
+      <Real unit="N.m3" min="-1e9" max="1e9" start="3387.4539999999997"/>
     </ScalarVariable>
     <ScalarVariable name="blade.EC1" valueReference="13" description="Warping rigidity E C1 (seed: 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m4" min="0" start="0"/>
+      <Real unit="N.m4" min="0" max="1e9" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="blade.chord" valueReference="14" description="Chord c (seed: 7.53 cm)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="1e-6" start="0.0753"/>
+      <Real unit="m" min="0.001" max="2" start="0.0753"/>
     </ScalarVariable>
     <ScalarVariable name="blade.pretwist" valueReference="15" description="Built-in twist rate theta'" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/m" start="0"/>
+      <Real unit="rad/m" min="-10" max="10" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="blade.elements" valueReference="16" description="Number of finite elements along the span" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="2000" start="10"/>
+      <Integer min="1" max="60" start="10"/>
     </ScalarVariable>
     <ScalarVariable name="blade.mesh_grading" valueReference="17" description="Ratio of the tip element's length to the root element's (refines toward the root boundary layer)" causality="parameter" variability="fixed" initial="exact">
       <Real min="1" max="1000" start="8"/>
     </ScalarVariable>
     <ScalarVariable name="blade.structural_damping" valueReference="18" description="Stiffness-proportional structural damping coefficient (0: none)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0" max="0.999" start="0"/>
+      <Real unit="s" min="0" max="0.1" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="hub.blade_root_offset" valueReference="19" description="Hingeless hub: radial distance of the blade root from the shaft (seed: 0). Articulated: P, from the pitch bearing to the blade root" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" start="0"/>
+      <Real unit="m" min="0" max="20" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="hub.type" valueReference="20" description="Hingeless (cantilever) or fully articulated hub" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="HubType" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="hub.flap_hinge_offset" valueReference="21" description="E*: distance of the flap hinge from the shaft (articulated hub)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" max="1.1" start="0.05"/>
+      <Real unit="m" min="0" max="20" start="0.05"/>
     </ScalarVariable>
     <ScalarVariable name="hub.lag_hinge_offset" valueReference="22" description="F: distance of the lag hinge outboard of the flap hinge (articulated hub)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" max="1.1" start="0.02"/>
+      <Real unit="m" min="0" max="20" start="0.02"/>
     </ScalarVariable>
     <ScalarVariable name="hub.pitch_link_offset" valueReference="23" description="L: distance of the pitch bearing and pitch horn outboard of the lag hinge (articulated hub)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" max="1.1" start="0.03"/>
+      <Real unit="m" min="0" max="20" start="0.03"/>
     </ScalarVariable>
     <ScalarVariable name="hub.pitch_horn_length" valueReference="24" description="d: pitch horn toward the leading edge at the pitch bearing; the rigid pitch link, or the device (device.pitch_link), at its tip holds the root pitch (articulated hub; 0: no link, the root pitch is the controls')" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" max="1.1" start="0.1"/>
+      <Real unit="m" min="0" max="20" start="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="hub.flap_hinge_stiffness" valueReference="25" description="Spring about the flap hinge (articulated hub; 0: none)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" min="0" max="1e9" start="0"/>
@@ -235,41 +235,41 @@
     <ScalarVariable name="device.mode" valueReference="30" description="Friction contact mode: unlocked, locked or switched (state-switch law)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="DeviceMode" start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="device.actuating_mass" valueReference="31" description="Actuating mass m_a (seed Eq. 14); must be &gt; 0" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0" start="0.25"/>
+    <ScalarVariable name="device.actuating_mass" valueReference="31" description="Actuating mass m_a (seed Eq. 14)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0.001" max="100" start="0.25"/>
     </ScalarVariable>
-    <ScalarVariable name="device.controlled_mass" valueReference="32" description="Controlled mass m_c, the swashplate's share (seed Eq. 14); must be &gt; 0" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0" start="1"/>
+    <ScalarVariable name="device.controlled_mass" valueReference="32" description="Controlled mass m_c, the swashplate's share (seed Eq. 14)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0.001" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="device.k1" valueReference="33" description="Spring k1 from the pitch horn to the controlled mass (swashplate); must be &gt; 0" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="0" start="120000"/>
+    <ScalarVariable name="device.k1" valueReference="33" description="Spring k1 from the pitch horn to the controlled mass (swashplate)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e10" start="120000"/>
     </ScalarVariable>
-    <ScalarVariable name="device.k2" valueReference="34" description="Spring k2 from the pitch horn to the actuating mass; must be &gt; 0" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="0" start="2200000"/>
+    <ScalarVariable name="device.k2" valueReference="34" description="Spring k2 from the pitch horn to the actuating mass" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="1e10" start="2200000"/>
     </ScalarVariable>
     <ScalarVariable name="device.c1" valueReference="35" description="Viscous damper c1 beside k1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" min="0" start="10"/>
+      <Real unit="N.s/m" min="0" max="100000" start="10"/>
     </ScalarVariable>
     <ScalarVariable name="device.c2" valueReference="36" description="Viscous damper c2 beside k2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" min="0" start="20"/>
+      <Real unit="N.s/m" min="0" max="100000" start="20"/>
     </ScalarVariable>
     <ScalarVariable name="device.friction_capacity" valueReference="37" description="Friction capacity F_max = mu N of the piezo-clamped contact" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0" start="200"/>
     </ScalarVariable>
     <ScalarVariable name="device.min_dwell" valueReference="38" description="Minimum time between two switches of the state-switch law (anti-chattering)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0" start="1e-4"/>
+      <Real unit="s" min="1e-6" max="1" start="1e-4"/>
     </ScalarVariable>
     <ScalarVariable name="device.support_stiffness" valueReference="39" description="Support spring k_s from the controlled mass (swashplate) to the frame, the servo stiffness; rest at swashplate.position = 0 (0: none, the seed's floating swashplate)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="0" start="0"/>
+      <Real unit="N/m" min="0" max="1e10" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="device.support_damping" valueReference="40" description="Viscous damper c_s beside the support spring" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" min="0" start="0"/>
+      <Real unit="N.s/m" min="0" max="100000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="device.swashplate" valueReference="41" description="Where the device's swashplate is (device.pitch_link = device): integrated here, or another model's, coupled through swashplate.position_input, swashplate.velocity_input and pitch_link.force" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="SwashplateType" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="environment.gravity" valueReference="42" description="Gravity along the hub's -Z axis (0: off, the default)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" min="0" max="999" start="0"/>
+      <Real unit="m/s2" min="0" max="100" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="rotor.speed_mode" valueReference="43" description="Source of the rotor speed: the built-in start-up schedule or the inputs" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="RotorSpeedMode" start="1"/>
@@ -278,7 +278,7 @@
       <Real unit="rad/s2" min="-10000" max="10000" start="20.6"/>
     </ScalarVariable>
     <ScalarVariable name="rotor.spinup_duration" valueReference="45" description="Duration of the start-up; constant speed afterwards (seed: 10 s)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0" start="10"/>
+      <Real unit="s" min="0" max="1000000" start="10"/>
     </ScalarVariable>
     <ScalarVariable name="initial.state" valueReference="46" description="How the blade starts: undeformed at rest, or in the static equilibrium at the start speed" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="InitialState" start="1"/>
@@ -293,7 +293,7 @@
       <Real min="1e-12" max="0.5" start="1e-4"/>
     </ScalarVariable>
     <ScalarVariable name="modes.rotor_speed" valueReference="50" description="Rotor speed at which the mode[k] frequencies and damping ratios are computed (linearization about the static equilibrium at the start's collective, with the aerodynamics when on)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" min="0" max="10000" start="206"/>
+      <Real unit="rad/s" min="0" max="2000" start="206"/>
     </ScalarVariable>
     <ScalarVariable name="mode[1].frequency" valueReference="51" description="Damped natural frequency of mode 1 at modes.rotor_speed (rotating frame)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
@@ -359,7 +359,7 @@
       <Real unit="1/rad" min="0" max="20" start="6.283185307179586"/>
     </ScalarVariable>
     <ScalarVariable name="aero.drag_coefficient" valueReference="72" description="Profile drag coefficient cd0" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" max="1" start="0.01"/>
+      <Real min="0" max="2" start="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="aero.drag_coefficient_1" valueReference="73" description="Linear profile drag term cd1 (cd = cd0 + cd1 alpha + cd2 alpha^2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/rad" min="-10" max="10" start="0"/>
@@ -368,13 +368,13 @@
       <Real min="0" max="100" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="aero.ac_offset" valueReference="75" description="Aerodynamic centre ahead of the elastic axis (at most one chord either way)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-1" max="1" start="0"/>
+      <Real unit="m" min="-2" max="2" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="aero.tip_loss" valueReference="76" description="Prandtl tip-loss factor on lift and induced drag" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="aero.inflow_time_constant" valueReference="77" description="Time constant of the first-order uniform inflow (0: quasi-steady momentum inflow)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0" max="10" start="0.02"/>
+      <Real unit="s" min="0" max="10000" start="0.02"/>
     </ScalarVariable>
     <ScalarVariable name="rotor.blade_count" valueReference="78" description="Blades of the rotor: solidity and the thrust the momentum inflow sees (the FMU simulates one blade)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="12" start="4"/>

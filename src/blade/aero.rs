@@ -14,6 +14,7 @@
 use super::element::{Drive, Frame};
 use super::error::BladeError;
 use super::section_kinematics::{PHI, U, V, W, interp};
+use crate::limits::{Limits, number};
 use crate::numerics::dual::{Over, Real, V3};
 use crate::numerics::hermite::Element;
 use serde::{Deserialize, Serialize};
@@ -77,14 +78,6 @@ fn invalid(name: &'static str, value: f64, allowed: &str) -> BladeError {
     }
 }
 
-fn check(name: &'static str, v: f64, lo: f64, hi: f64, allowed: &str) -> Result<(), BladeError> {
-    if v.is_finite() && v >= lo && v <= hi {
-        Ok(())
-    } else {
-        Err(invalid(name, v, allowed))
-    }
-}
-
 impl AeroConfig {
     /// The higher-harmonic lift per unit length at `x` (m from the blade root) at unit
     /// `cos(N psi + phase)`: `A (x_r / R)^2`, N/m (theory/aerodynamics.md §3), with the root's
@@ -94,87 +87,81 @@ impl AeroConfig {
         self.hh_amplitude * r * r
     }
 
-    /// Checks the parameters (`chord`: the blade's, bounding the ac offset); errors name the
-    /// FMU variable.
+    /// `aero.air_density`: 0 (vacuum) to 10 kg/m^3, eight times sea level's.
+    pub const AIR_DENSITY: Limits = Limits::new(0.0, 10.0, "kg/m3");
+    /// `aero.lift_slope`: 0 to 20 1/rad, three times thin-airfoil theory's 2 pi.
+    pub const LIFT_SLOPE: Limits = Limits::new(0.0, 20.0, "1/rad");
+    /// `aero.drag_coefficient`: 0 to 2, a flat plate across the flow.
+    pub const DRAG_COEFFICIENT: Limits = Limits::new(0.0, 2.0, "");
+    /// `aero.drag_coefficient_1`: within 10 1/rad either way.
+    pub const DRAG_COEFFICIENT_1: Limits = Limits::new(-10.0, 10.0, "1/rad");
+    /// `aero.drag_coefficient_2`: 0 to 100 1/rad^2.
+    pub const DRAG_COEFFICIENT_2: Limits = Limits::new(0.0, 100.0, "");
+    /// `aero.ac_offset`: within 2 m of the elastic axis (the largest chord); further at most one
+    /// `blade.chord` either way.
+    pub const AC_OFFSET: Limits = Limits::new(-2.0, 2.0, "m");
+    /// `aero.inflow_time_constant`: 0 (quasi-steady) to 1e4 s, an inflow frozen over any run
+    /// (a rotor's is below a second).
+    pub const INFLOW_TIME_CONSTANT: Limits = Limits::new(0.0, 1e4, "s");
+    /// `rotor.blade_count`: 1 to 12 blades (rotors have at most 8).
+    pub const BLADE_COUNT: Limits = Limits::new(1.0, 12.0, "");
+    /// `aero.hh_amplitude`: within 1e5 N/m either way, beyond any rotor's vibratory loads.
+    pub const HH_AMPLITUDE: Limits = Limits::new(-1e5, 1e5, "N/m");
+    /// `aero.hh_harmonic`: 1 to 64 per rev.
+    pub const HH_HARMONIC: Limits = Limits::new(1.0, 64.0, "");
+    /// `aero.hh_phase`: within 100 rad either way (any phase is one within pi).
+    pub const HH_PHASE: Limits = Limits::new(-100.0, 100.0, "rad");
+
+    /// Checks the parameters against their ranges (`chord`: the blade's, bounding the ac
+    /// offset); errors name the FMU variable.
     pub fn validate(&self, chord: f64) -> Result<(), BladeError> {
-        check(
-            "aero.air_density",
-            self.air_density,
-            0.0,
-            10.0,
-            "in [0, 10] kg/m3",
-        )?;
-        check(
-            "aero.lift_slope",
-            self.lift_slope,
-            0.0,
-            20.0,
-            "in [0, 20] 1/rad",
-        )?;
-        check(
-            "aero.drag_coefficient",
-            self.drag_coefficient,
-            0.0,
-            2.0,
-            "in [0, 2]",
-        )?;
-        check(
-            "aero.drag_coefficient_1",
-            self.drag_coefficient_1,
-            -10.0,
-            10.0,
-            "in [-10, 10] 1/rad",
-        )?;
-        check(
-            "aero.drag_coefficient_2",
-            self.drag_coefficient_2,
-            0.0,
-            100.0,
-            "in [0, 100] 1/rad^2",
-        )?;
-        let c = if chord.is_finite() { chord.abs() } else { 0.0 };
-        check(
-            "aero.ac_offset",
-            self.ac_offset,
-            -c,
-            c,
-            "finite, |value| <= blade.chord",
-        )?;
-        check(
-            "aero.inflow_time_constant",
-            self.inflow_time_constant,
-            0.0,
-            1e4,
-            "in [0, 1e4] s (0: quasi-steady inflow)",
-        )?;
-        if !(1..=20).contains(&self.blade_count) {
-            return Err(invalid(
+        for (limits, name, v) in [
+            (Self::AIR_DENSITY, "aero.air_density", self.air_density),
+            (Self::LIFT_SLOPE, "aero.lift_slope", self.lift_slope),
+            (
+                Self::DRAG_COEFFICIENT,
+                "aero.drag_coefficient",
+                self.drag_coefficient,
+            ),
+            (
+                Self::DRAG_COEFFICIENT_1,
+                "aero.drag_coefficient_1",
+                self.drag_coefficient_1,
+            ),
+            (
+                Self::DRAG_COEFFICIENT_2,
+                "aero.drag_coefficient_2",
+                self.drag_coefficient_2,
+            ),
+            (Self::AC_OFFSET, "aero.ac_offset", self.ac_offset),
+            (
+                Self::INFLOW_TIME_CONSTANT,
+                "aero.inflow_time_constant",
+                self.inflow_time_constant,
+            ),
+            (
+                Self::BLADE_COUNT,
                 "rotor.blade_count",
                 self.blade_count as f64,
-                "an integer in [1, 20]",
-            ));
-        }
-        check(
-            "aero.hh_amplitude",
-            self.hh_amplitude,
-            -1e6,
-            1e6,
-            "finite, |value| <= 1e6 N/m",
-        )?;
-        if self.hh_harmonic > 100 {
-            return Err(invalid(
+            ),
+            (Self::HH_AMPLITUDE, "aero.hh_amplitude", self.hh_amplitude),
+            (
+                Self::HH_HARMONIC,
                 "aero.hh_harmonic",
                 self.hh_harmonic as f64,
-                "an integer in [0, 100]",
+            ),
+            (Self::HH_PHASE, "aero.hh_phase", self.hh_phase),
+        ] {
+            limits.check(name, v)?;
+        }
+        let c = if chord.is_finite() { chord.abs() } else { 0.0 };
+        if self.ac_offset.abs() > c {
+            return Err(invalid(
+                "aero.ac_offset",
+                self.ac_offset,
+                &format!("|value| <= blade.chord = {} m", number(c)),
             ));
         }
-        check(
-            "aero.hh_phase",
-            self.hh_phase,
-            -1e3,
-            1e3,
-            "finite, |value| <= 1e3 rad",
-        )?;
         Ok(())
     }
 }
@@ -197,11 +184,11 @@ pub const MAX_CONTROL_ANGLE: f64 = std::f64::consts::FRAC_PI_4;
 impl PitchControls {
     /// Finite and within +-pi/4 rad; errors name the FMU variable.
     pub fn validate(&self) -> Result<(), BladeError> {
-        let m = MAX_CONTROL_ANGLE;
-        let allowed = "finite, |value| <= pi/4 rad";
-        check("control.collective", self.collective, -m, m, allowed)?;
-        check("control.cyclic_cos", self.cyclic_cos, -m, m, allowed)?;
-        check("control.cyclic_sin", self.cyclic_sin, -m, m, allowed)
+        let range = Limits::new(-MAX_CONTROL_ANGLE, MAX_CONTROL_ANGLE, "rad");
+        range.check("control.collective", self.collective)?;
+        range.check("control.cyclic_cos", self.cyclic_cos)?;
+        range.check("control.cyclic_sin", self.cyclic_sin)?;
+        Ok(())
     }
 
     /// Pitch angle, rate and acceleration at azimuth `psi`, rotor speed `omega` and rotor

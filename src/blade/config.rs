@@ -4,6 +4,7 @@
 use super::BladeError;
 use super::hub::ArticulatedHub;
 use super::section::SectionProperties;
+use crate::limits::Limits;
 use serde::{Deserialize, Serialize};
 
 /// Element count used when none is given (from the convergence study in the tests).
@@ -26,6 +27,15 @@ pub struct SolverSettings {
     pub max_iterations: usize,
     /// Relative change of the rotor-speed terms of the iteration matrix that triggers a rebuild.
     pub tangent_refresh: f64,
+}
+
+impl SolverSettings {
+    /// `solver.step`: 0.1 us to 0.1 s (100 steps of the seed's 1/rev period at the longest).
+    pub const STEP: Limits = Limits::new(1e-7, 0.1, "s");
+    /// `solver.rho_inf`: the generalized-alpha family's whole range.
+    pub const RHO_INF: Limits = Limits::new(0.0, 1.0, "");
+    /// `solver.newton_tolerance`: 1e-12 (near round-off of `m R g`) to 0.5.
+    pub const NEWTON_TOLERANCE: Limits = Limits::new(1e-12, 0.5, "");
 }
 
 impl Default for SolverSettings {
@@ -99,19 +109,29 @@ impl BladeConfig {
         }
     }
 
-    /// Checks the configuration; errors name the FMU variable.
+    /// `blade.length`: 0.1 m (a wind-tunnel model) to 20 m, beyond the largest helicopter
+    /// blade (Mi-26: 16 m).
+    pub const LENGTH: Limits = Limits::new(0.1, 20.0, "m");
+    /// `blade.elements`: 1 to 60, so that initialization (statics and modes, about N^3.5) of
+    /// every allowed mesh ends within seconds; the seed's case converges with 10.
+    pub const ELEMENTS: Limits = Limits::new(1.0, 60.0, "");
+    /// `blade.mesh_grading`: 1 (uniform) to 1000.
+    pub const MESH_GRADING: Limits = Limits::new(1.0, 1000.0, "");
+    /// `hub.blade_root_offset`: 0 to 20 m (a rotor's radius at most); further at most
+    /// 10 blade.length.
+    pub const ROOT_OFFSET: Limits = Limits::new(0.0, 20.0, "m");
+    /// `environment.gravity`: 0 (off) to 100 m/s^2, ten standard gravities.
+    pub const GRAVITY: Limits = Limits::new(0.0, 100.0, "m/s2");
+    /// `blade.structural_damping`: 0 to 0.1 s, a damping ratio of 5 at 100 rad/s (beyond any
+    /// structure's).
+    pub const STRUCTURAL_DAMPING: Limits = Limits::new(0.0, 0.1, "s");
+
+    /// Checks the configuration against the declared ranges, then the combinations; errors name
+    /// the FMU variable at fault.
     pub fn validate(&self) -> Result<(), BladeError> {
-        if !(self.length.is_finite() && self.length > 0.0 && self.length <= 100.0) {
-            return Err(invalid("blade.length", self.length, "in (0, 100] m"));
-        }
+        Self::LENGTH.check("blade.length", self.length)?;
         self.section.validate()?;
-        if !(1..=2000).contains(&self.elements) {
-            return Err(invalid(
-                "blade.elements",
-                self.elements as f64,
-                "an integer in [1, 2000]",
-            ));
-        }
+        Self::ELEMENTS.check("blade.elements", self.elements as f64)?;
         if (self.section.pretwist * self.length).abs() >= std::f64::consts::PI {
             return Err(invalid(
                 "blade.pretwist",
@@ -119,61 +139,24 @@ impl BladeConfig {
                 "|pretwist * length| < pi rad",
             ));
         }
-        if !(self.root_offset.is_finite()
-            && self.root_offset >= 0.0
-            && self.root_offset <= 10.0 * self.length)
-        {
+        Self::ROOT_OFFSET.check("hub.blade_root_offset", self.root_offset)?;
+        if self.root_offset > 10.0 * self.length {
             return Err(invalid(
                 "hub.blade_root_offset",
                 self.root_offset,
-                "in [0, 10 blade.length] m",
+                "at most 10 blade.length",
             ));
         }
         if let Some(h) = &self.articulated {
             h.validate(self.length)?;
         }
-        if !(self.gravity.is_finite() && self.gravity >= 0.0 && self.gravity < 1000.0) {
-            return Err(invalid(
-                "gravity",
-                self.gravity,
-                "in [0, 1000) m/s^2 (0: off)",
-            ));
-        }
-        if !(self.structural_damping.is_finite()
-            && self.structural_damping >= 0.0
-            && self.structural_damping < 1.0)
-        {
-            return Err(invalid(
-                "blade.structural_damping",
-                self.structural_damping,
-                "in [0, 1) s",
-            ));
-        }
-        if !(self.mesh_grading.is_finite()
-            && self.mesh_grading >= 1.0
-            && self.mesh_grading <= 1000.0)
-        {
-            return Err(invalid(
-                "blade.mesh_grading",
-                self.mesh_grading,
-                "in [1, 1000]",
-            ));
-        }
+        Self::GRAVITY.check("environment.gravity", self.gravity)?;
+        Self::STRUCTURAL_DAMPING.check("blade.structural_damping", self.structural_damping)?;
+        Self::MESH_GRADING.check("blade.mesh_grading", self.mesh_grading)?;
         let s = &self.solver;
-        if !(s.step.is_finite() && s.step >= 1e-7 && s.step <= 0.1) {
-            return Err(invalid("solver.step", s.step, "in [1e-7, 0.1] s"));
-        }
-        if !(s.rho_inf.is_finite() && (0.0..=1.0).contains(&s.rho_inf)) {
-            return Err(invalid("solver.rho_inf", s.rho_inf, "in [0, 1]"));
-        }
-        if !(s.newton_tolerance.is_finite() && s.newton_tolerance > 0.0 && s.newton_tolerance < 1.0)
-        {
-            return Err(invalid(
-                "solver.newton_tolerance",
-                s.newton_tolerance,
-                "in (0, 1)",
-            ));
-        }
+        SolverSettings::STEP.check("solver.step", s.step)?;
+        SolverSettings::RHO_INF.check("solver.rho_inf", s.rho_inf)?;
+        SolverSettings::NEWTON_TOLERANCE.check("solver.newton_tolerance", s.newton_tolerance)?;
         if !(1..=200).contains(&s.max_iterations) {
             return Err(invalid(
                 "solver.max_iterations",

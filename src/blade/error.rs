@@ -1,5 +1,6 @@
 //! The blade's errors. Messages name the FMU variable where one is at fault.
 
+use crate::limits::{ParameterError, number};
 use std::fmt;
 
 /// Errors of the blade model. Messages name the FMU variable where one is at fault.
@@ -11,6 +12,8 @@ pub enum BladeError {
         value: f64,
         allowed: String,
     },
+    /// A parameter outside its declared range ([`crate::limits::Limits`]).
+    Parameter(ParameterError),
     /// Newton iterations did not converge.
     NewtonFailure {
         time: f64,
@@ -39,8 +42,9 @@ impl fmt::Display for BladeError {
                 value,
                 allowed,
             } => {
-                write!(f, "invalid {name} = {value}: allowed {allowed}")
+                write!(f, "invalid {name} = {}: allowed {allowed}", number(*value))
             }
+            Self::Parameter(e) => write!(f, "invalid {e}"),
             Self::NewtonFailure {
                 time,
                 iterations,
@@ -70,3 +74,9 @@ impl fmt::Display for BladeError {
 }
 
 impl std::error::Error for BladeError {}
+
+impl From<ParameterError> for BladeError {
+    fn from(e: ParameterError) -> Self {
+        Self::Parameter(e)
+    }
+}

@@ -24,6 +24,7 @@
 use super::error::BladeError;
 use super::pitch_link::{HornSide, PitchLinkGeometry};
 use crate::device::DeviceParameters;
+use crate::limits::{Limits, number};
 use crate::numerics::dual::{Real, V3};
 use serde::{Deserialize, Serialize};
 
@@ -110,7 +111,18 @@ impl ArticulatedHub {
         })
     }
 
-    /// Checks the values; errors name the FMU variable.
+    /// `hub.flap_hinge_offset`, `hub.lag_hinge_offset`, `hub.pitch_link_offset`,
+    /// `hub.pitch_horn_length`: 0 to 20 m, the longest blade (`blade.length`'s maximum);
+    /// further at most this blade's `blade.length`.
+    pub const OFFSET: Limits = Limits::new(0.0, 20.0, "m");
+    /// `hub.flap_hinge_stiffness`, `hub.lag_hinge_stiffness`: 0 (a free hinge) to 1e9 N m/rad,
+    /// near a hingeless root's.
+    pub const HINGE_STIFFNESS: Limits = Limits::new(0.0, 1e9, "N.m/rad");
+    /// `hub.flap_hinge_damping`, `hub.lag_damper`: 0 to 1e9 N m s/rad, beyond any lag damper.
+    pub const HINGE_DAMPING: Limits = Limits::new(0.0, 1e9, "N.m.s/rad");
+
+    /// Checks the values against their ranges and `length` (`blade.length`); errors name the
+    /// FMU variable.
     pub fn validate(&self, length: f64) -> Result<(), BladeError> {
         let bad = |name: &'static str, value: f64, allowed: String| BladeError::InvalidParameter {
             name,
@@ -123,19 +135,34 @@ impl ArticulatedHub {
             ("hub.pitch_link_offset", self.pitch_link_offset),
             ("hub.pitch_horn_length", self.pitch_horn_length),
         ] {
-            if !(v.is_finite() && v >= 0.0 && v <= length) {
-                return Err(bad(name, v, format!("in [0, {length}] m (blade.length)")));
+            Self::OFFSET.check(name, v)?;
+            if v > length {
+                return Err(bad(
+                    name,
+                    v,
+                    format!("at most blade.length = {} m", number(length)),
+                ));
             }
         }
-        for (name, v) in [
-            ("hub.flap_hinge_stiffness", self.flap.stiffness),
-            ("hub.lag_hinge_stiffness", self.lag.stiffness),
-            ("hub.flap_hinge_damping", self.flap.damping),
-            ("hub.lag_damper", self.lag.damping),
+        for (limits, name, v) in [
+            (
+                Self::HINGE_STIFFNESS,
+                "hub.flap_hinge_stiffness",
+                self.flap.stiffness,
+            ),
+            (
+                Self::HINGE_STIFFNESS,
+                "hub.lag_hinge_stiffness",
+                self.lag.stiffness,
+            ),
+            (
+                Self::HINGE_DAMPING,
+                "hub.flap_hinge_damping",
+                self.flap.damping,
+            ),
+            (Self::HINGE_DAMPING, "hub.lag_damper", self.lag.damping),
         ] {
-            if !(v.is_finite() && (0.0..=1e9).contains(&v)) {
-                return Err(bad(name, v, "in [0, 1e9]".into()));
-            }
+            limits.check(name, v)?;
         }
         if let PitchRestraint::Device(p) = &self.pitch_restraint {
             if self.pitch_horn_length <= 0.0 {

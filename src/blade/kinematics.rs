@@ -11,6 +11,7 @@
 //! The articulated hub is the same chain with the hinge angles as extra degrees of freedom
 //! ([`dh_matrix`], [`seed_t6`]).
 
+use crate::limits::{Limits, ParameterError, number};
 use crate::numerics::dual::V3;
 use nalgebra::{Matrix3, Matrix4, Vector3};
 use serde::{Deserialize, Serialize};
@@ -201,6 +202,34 @@ impl Default for SpinUp {
 }
 
 impl SpinUp {
+    /// A rotor speed (`modes.rotor_speed`, the start-up's final speed): 0 to 2000 rad/s, ten
+    /// times the seed's 206 rad/s (its tip beyond Mach 6).
+    pub const SPEED: Limits = Limits::new(0.0, 2000.0, "rad/s");
+    /// `rotor.spinup_acceleration`: within 1e4 rad/s^2 either way.
+    pub const ACCELERATION: Limits = Limits::new(-1e4, 1e4, "rad/s2");
+    /// `rotor.spinup_duration`: 0 to 1e6 s (11.6 days).
+    pub const DURATION: Limits = Limits::new(0.0, 1e6, "s");
+
+    /// Checks the ranges, and the final speed `|acceleration * duration|` against
+    /// [`SpinUp::SPEED`] (the error names `rotor.spinup_duration`).
+    pub fn validate(&self) -> Result<(), ParameterError> {
+        Self::ACCELERATION.check("rotor.spinup_acceleration", self.acceleration)?;
+        Self::DURATION.check("rotor.spinup_duration", self.duration)?;
+        let speed = (self.acceleration * self.duration).abs();
+        if speed > Self::SPEED.max {
+            return Err(ParameterError {
+                variable: "rotor.spinup_duration",
+                message: format!(
+                    "with rotor.spinup_acceleration = {} rad/s2 reaches {} rad/s; at most {} rad/s",
+                    number(self.acceleration),
+                    number(speed),
+                    number(Self::SPEED.max)
+                ),
+            });
+        }
+        Ok(())
+    }
+
     /// `(psi, omega, omega_dot)` at time `t` (rest before t = 0).
     pub fn at(&self, t: f64) -> (f64, f64, f64) {
         let a = self.acceleration;

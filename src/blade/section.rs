@@ -6,6 +6,7 @@
 //! (`int rho xi^2 / m`, the small one) and `k_m2^2` the chordwise one (`int rho eta^2 / m`).
 
 use super::error::BladeError;
+use crate::limits::{Limits, number};
 use serde::{Deserialize, Serialize};
 
 /// Young's modulus assumed for the seed's aluminium blade (Pa): the seed does not print E;
@@ -82,73 +83,72 @@ impl SectionProperties {
         self.k_m1_sq + self.k_m2_sq
     }
 
-    /// Checks every constant against its allowed range; the error names the FMU variable.
+    /// `blade.mass_per_length`: 1 g/m (a thin strip) to 1e4 kg/m, far above a full-scale
+    /// blade's 10-20 kg/m.
+    pub const MASS_PER_LENGTH: Limits = Limits::new(1e-3, 1e4, "kg/m");
+    /// `blade.EI_flap`, `blade.EI_lag`, `blade.GJ`: 1e-3 N m^2 (a thin film) to 1e9 N m^2, a
+    /// hundred times a full-scale blade's lag stiffness (about 1e7 N m^2).
+    pub const BENDING: Limits = Limits::new(1e-3, 1e9, "N.m2");
+    /// `blade.EA`: 1 N to 1e11 N, a steel section of half a square metre.
+    pub const AXIAL: Limits = Limits::new(1.0, 1e11, "N");
+    /// `blade.k_m1_sq`, `blade.k_m2_sq`, `blade.k_A_sq`: 0 to 1 m^2 (a radius of gyration of
+    /// 1 m, half the largest chord); the mass radii are further bound by the chord.
+    pub const GYRATION_SQ: Limits = Limits::new(0.0, 1.0, "m2");
+    /// `blade.cg_offset`, `blade.tension_axis_offset`: within 1 m of the elastic axis (half the
+    /// largest chord); further bound by half the blade's chord.
+    pub const OFFSET: Limits = Limits::new(-1.0, 1.0, "m");
+    /// `blade.EB1`, `blade.EC1`: 0 to 1e9 N m^4 (seed: EB1 = 6.9 N m^4, EC1 = 0).
+    pub const QUARTIC: Limits = Limits::new(0.0, 1e9, "N.m4");
+    /// `blade.EB2`: within 1e9 N m^3 either way (seed: 3.4e3 N m^3).
+    pub const EB2: Limits = Limits::new(-1e9, 1e9, "N.m3");
+    /// `blade.chord`: 1 mm to 2 m, beyond any rotor blade's (full scale: 0.5-0.8 m).
+    pub const CHORD: Limits = Limits::new(1e-3, 2.0, "m");
+    /// `blade.pretwist`: within 10 rad/m either way; with the length, |pretwist * length| < pi.
+    pub const PRETWIST: Limits = Limits::new(-10.0, 10.0, "rad/m");
+
+    /// Checks every constant against its range, then the combinations; the error names the FMU
+    /// variable at fault.
     pub fn validate(&self) -> Result<(), BladeError> {
-        fn positive(name: &'static str, v: f64) -> Result<(), BladeError> {
-            if v.is_finite() && v > 0.0 {
-                Ok(())
-            } else {
-                Err(BladeError::InvalidParameter {
-                    name,
-                    value: v,
-                    allowed: "finite and > 0".into(),
-                })
-            }
-        }
-        fn non_negative(name: &'static str, v: f64) -> Result<(), BladeError> {
-            if v.is_finite() && v >= 0.0 {
-                Ok(())
-            } else {
-                Err(BladeError::InvalidParameter {
-                    name,
-                    value: v,
-                    allowed: "finite and >= 0".into(),
-                })
-            }
-        }
-        fn within(name: &'static str, v: f64, bound: f64) -> Result<(), BladeError> {
-            if v.is_finite() && v.abs() < bound {
-                Ok(())
-            } else {
-                Err(BladeError::InvalidParameter {
-                    name,
-                    value: v,
-                    allowed: format!("finite, |value| < {bound:.4e} (half the chord)"),
-                })
-            }
-        }
-        positive("blade.mass_per_length", self.mass_per_length)?;
-        positive("blade.EI_flap", self.ei_flap)?;
-        positive("blade.EI_lag", self.ei_lag)?;
-        positive("blade.GJ", self.gj)?;
-        positive("blade.EA", self.ea)?;
-        positive("blade.chord", self.chord)?;
-        non_negative("blade.k_m1_sq", self.k_m1_sq)?;
-        non_negative("blade.k_m2_sq", self.k_m2_sq)?;
-        non_negative("blade.k_A_sq", self.k_a_sq)?;
-        non_negative("blade.EB1", self.eb1)?;
-        non_negative("blade.EC1", self.ec1)?;
-        if !self.eb2.is_finite() {
-            return Err(BladeError::InvalidParameter {
-                name: "blade.EB2",
-                value: self.eb2,
-                allowed: "finite".into(),
-            });
-        }
-        if !self.pretwist.is_finite() {
-            return Err(BladeError::InvalidParameter {
-                name: "blade.pretwist",
-                value: self.pretwist,
-                allowed: "finite".into(),
-            });
+        for (limits, name, v) in [
+            (
+                Self::MASS_PER_LENGTH,
+                "blade.mass_per_length",
+                self.mass_per_length,
+            ),
+            (Self::BENDING, "blade.EI_flap", self.ei_flap),
+            (Self::BENDING, "blade.EI_lag", self.ei_lag),
+            (Self::BENDING, "blade.GJ", self.gj),
+            (Self::AXIAL, "blade.EA", self.ea),
+            (Self::CHORD, "blade.chord", self.chord),
+            (Self::GYRATION_SQ, "blade.k_m1_sq", self.k_m1_sq),
+            (Self::GYRATION_SQ, "blade.k_m2_sq", self.k_m2_sq),
+            (Self::GYRATION_SQ, "blade.k_A_sq", self.k_a_sq),
+            (Self::OFFSET, "blade.cg_offset", self.cg_offset),
+            (
+                Self::OFFSET,
+                "blade.tension_axis_offset",
+                self.tension_axis_offset,
+            ),
+            (Self::QUARTIC, "blade.EB1", self.eb1),
+            (Self::EB2, "blade.EB2", self.eb2),
+            (Self::QUARTIC, "blade.EC1", self.ec1),
+            (Self::PRETWIST, "blade.pretwist", self.pretwist),
+        ] {
+            limits.check(name, v)?;
         }
         let half_chord = 0.5 * self.chord;
-        within("blade.cg_offset", self.cg_offset, half_chord)?;
-        within(
-            "blade.tension_axis_offset",
-            self.tension_axis_offset,
-            half_chord,
-        )?;
+        for (name, v) in [
+            ("blade.cg_offset", self.cg_offset),
+            ("blade.tension_axis_offset", self.tension_axis_offset),
+        ] {
+            if v.abs() >= half_chord {
+                return Err(BladeError::InvalidParameter {
+                    name,
+                    value: v,
+                    allowed: format!("|value| < {} m (half blade.chord)", number(half_chord)),
+                });
+            }
+        }
         // The torsional inertia must be positive (k_m^2 > 0), and the mass radii of gyration
         // cannot exceed the section's half chord.
         let km = self.k_m_sq();
@@ -157,44 +157,64 @@ impl SectionProperties {
                 name: "blade.k_m2_sq",
                 value: self.k_m2_sq,
                 allowed: format!(
-                    "k_m1_sq + k_m2_sq in (0, {:.4e}] m^2 (positive torsional inertia, within half the chord)",
-                    half_chord * half_chord
+                    "k_m1_sq + k_m2_sq in (0, {}] m2 (positive torsional inertia, within half the chord)",
+                    number(half_chord * half_chord)
                 ),
             });
         }
-        // The linearized section stiffness in (axial strain, twist rate, lag curvature) must be
-        // positive definite about the built-in twist.
+        self.check_coupled_stiffness()
+    }
+
+    /// The linearized section stiffness in (axial strain, twist rate, lag curvature) about the
+    /// built-in twist must be positive definite (theory/structure.md §2). Checked on its
+    /// correlation form `r_ij = k_ij / sqrt(k_ii k_jj)` (no overflow for any allowed value);
+    /// the error names the coupling at fault: `k_A_sq` (axial-twist), `tension_axis_offset`
+    /// (axial-lag) or `EB2` (twist-lag).
+    fn check_coupled_stiffness(&self) -> Result<(), BladeError> {
         let tw = self.pretwist;
-        let k = [
-            [
-                self.ea,
-                self.ea * self.k_a_sq * tw,
-                -self.ea * self.tension_axis_offset,
-            ],
-            [
-                self.ea * self.k_a_sq * tw,
-                self.gj + self.eb1 * tw * tw,
-                -self.eb2 * tw,
-            ],
-            [
-                -self.ea * self.tension_axis_offset,
-                -self.eb2 * tw,
-                self.ei_lag,
-            ],
-        ];
-        let d1 = k[0][0];
-        let d2 = k[0][0] * k[1][1] - k[0][1] * k[1][0];
-        let d3 = k[0][0] * (k[1][1] * k[2][2] - k[1][2] * k[2][1])
-            - k[0][1] * (k[1][0] * k[2][2] - k[1][2] * k[2][0])
-            + k[0][2] * (k[1][0] * k[2][1] - k[1][1] * k[2][0]);
-        if !(d1 > 0.0 && d2 > 0.0 && d3 > 0.0) {
-            return Err(BladeError::InvalidParameter {
-                name: "blade.EB2",
-                value: self.eb2,
-                allowed: "with blade.pretwist, blade.EB1, blade.k_A_sq, blade.tension_axis_offset: a positive definite section stiffness (reduce |EB2 * pretwist| or |tension_axis_offset|)".into(),
-            });
+        let diagonal = [self.ea, self.gj + self.eb1 * tw * tw, self.ei_lag];
+        let r = |k: f64, i: usize, j: usize| k / (diagonal[i].sqrt() * diagonal[j].sqrt());
+        let r01 = r(self.ea * self.k_a_sq * tw, 0, 1);
+        let r02 = r(-self.ea * self.tension_axis_offset, 0, 2);
+        let r12 = r(-self.eb2 * tw, 1, 2);
+        let determinant = 1.0 - r01 * r01 - r02 * r02 - r12 * r12 + 2.0 * r01 * r02 * r12;
+        if r01.abs() < 1.0 && r02.abs() < 1.0 && r12.abs() < 1.0 && determinant > 0.0 {
+            return Ok(());
         }
-        Ok(())
+        let (name, value, _, what) = [
+            (
+                "blade.k_A_sq",
+                self.k_a_sq,
+                r01,
+                "|EA k_A_sq pretwist| < sqrt(EA (GJ + EB1 pretwist^2))",
+            ),
+            (
+                "blade.tension_axis_offset",
+                self.tension_axis_offset,
+                r02,
+                "|EA tension_axis_offset| < sqrt(EA EI_lag)",
+            ),
+            (
+                "blade.EB2",
+                self.eb2,
+                r12,
+                "|EB2 pretwist| < sqrt((GJ + EB1 pretwist^2) EI_lag)",
+            ),
+        ]
+        .into_iter()
+        .map(|(n, v, r, w)| (n, v, r.abs(), w))
+        .fold(
+            ("", 0.0, -1.0, ""),
+            |best, c| if c.2 > best.2 { c } else { best },
+        );
+        Err(BladeError::InvalidParameter {
+            name,
+            value,
+            allowed: format!(
+                "with blade.pretwist = {}: a positive definite section stiffness ({what})",
+                number(tw)
+            ),
+        })
     }
 }
 
@@ -227,7 +247,7 @@ mod tests {
         s.ei_flap = -1.0;
         let msg = s.validate().unwrap_err().to_string();
         assert!(
-            msg.contains("blade.EI_flap") && msg.contains("> 0"),
+            msg.contains("blade.EI_flap") && msg.contains("[0.001, 1e9] N.m2"),
             "{msg}"
         );
         let mut s = SectionProperties::seed_blade();
@@ -244,5 +264,19 @@ mod tests {
         let mut s = SectionProperties::seed_blade();
         s.pretwist = 2.0; // EB2 * theta' too large for GJ * EI_lag
         assert!(s.validate().unwrap_err().to_string().contains("blade.EB2"));
+        // Each coupling is named, never overflowing into another's name (issue 12).
+        let mut s = SectionProperties::seed_blade();
+        s.ea = 1e11;
+        s.pretwist = 0.5;
+        s.k_a_sq = 0.1;
+        let msg = s.validate().unwrap_err().to_string();
+        assert!(msg.contains("blade.k_A_sq"), "{msg}");
+        let mut s = SectionProperties::seed_blade();
+        s.ea = 1e308;
+        let msg = s.validate().unwrap_err().to_string();
+        assert!(
+            msg.contains("blade.EA") && msg.contains("got 1e308"),
+            "{msg}"
+        );
     }
 }

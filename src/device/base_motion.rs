@@ -2,6 +2,7 @@
 //! Inside an internal step the device sees its cubic Hermite interpolant
 //! ([`crate::numerics::hermite::taylor_at_start`], §3).
 
+use crate::limits::{Limits, ParameterError};
 use serde::{Deserialize, Serialize};
 
 /// The motion of the pitch-horn point `w_bl` that drives the device (the base).
@@ -27,6 +28,17 @@ pub struct Harmonic {
 }
 
 impl Harmonic {
+    /// `excitation.amplitude`: 0 to 1 m, ten times a pitch horn's length.
+    pub const AMPLITUDE: Limits = Limits::new(0.0, 1.0, "m");
+    /// `excitation.frequency`: 0 (still) to 1e4 Hz, 300 times the seed rotor's 1/rev.
+    pub const FREQUENCY: Limits = Limits::new(0.0, 1e4, "Hz");
+
+    /// Checks the amplitude and the frequency against their ranges.
+    pub fn validate(&self) -> Result<(), ParameterError> {
+        Self::AMPLITUDE.check("excitation.amplitude", self.amplitude)?;
+        Self::FREQUENCY.check("excitation.frequency", self.frequency)
+    }
+
     /// Angular frequency (rad/s).
     pub fn omega(&self) -> f64 {
         std::f64::consts::TAU * self.frequency

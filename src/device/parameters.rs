@@ -104,9 +104,12 @@ impl DeviceParameters {
     /// `device.actuating_mass` and `device.controlled_mass`: 1 g to 100 kg, around the default
     /// device's 0.25 and 1 kg by more than two orders either way.
     pub const MASS: Limits = Limits::new(1e-3, 100.0, "kg");
-    /// `device.k1`, `device.k2` and `device.support_stiffness` (the last from 0): up to 1e10 N/m,
-    /// ten times a steel pitch link's axial stiffness (about 1e9 N/m).
+    /// `device.k1`, `device.k2`: 1 N/m to 1e10 N/m, ten times a steel pitch link's axial
+    /// stiffness (about 1e9 N/m).
     pub const STIFFNESS: Limits = Limits::new(1.0, 1e10, "N/m");
+    /// `device.support_stiffness`: as [`DeviceParameters::STIFFNESS`], from 0 (no support: the
+    /// seed's floating swashplate).
+    pub const SUPPORT_STIFFNESS: Limits = Limits::new(0.0, Self::STIFFNESS.max, "N/m");
     /// `device.c1`, `device.c2` and `device.support_damping`: up to 1e5 N s/m.
     pub const DAMPING: Limits = Limits::new(0.0, 1e5, "N.s/m");
     /// `device.friction_capacity`: from 0 (no clamping) to +inf (a rigid clamp).
@@ -120,10 +123,6 @@ impl DeviceParameters {
     /// Checks every parameter against its range ([`Limits`]) and the masses, springs and
     /// dampers together against [`DeviceParameters::MAX_RATE`].
     pub fn validate(&self) -> Result<(), ParameterError> {
-        let support = Limits {
-            min: 0.0,
-            ..Self::STIFFNESS
-        };
         Self::MASS.check("device.actuating_mass", self.actuating_mass)?;
         Self::MASS.check("device.controlled_mass", self.controlled_mass)?;
         Self::STIFFNESS.check("device.k1", self.k1)?;
@@ -131,7 +130,7 @@ impl DeviceParameters {
         Self::DAMPING.check("device.c1", self.c1)?;
         Self::DAMPING.check("device.c2", self.c2)?;
         Self::FRICTION_CAPACITY.check("device.friction_capacity", self.friction_capacity)?;
-        support.check("device.support_stiffness", self.support_stiffness)?;
+        Self::SUPPORT_STIFFNESS.check("device.support_stiffness", self.support_stiffness)?;
         Self::DAMPING.check("device.support_damping", self.support_damping)?;
         Self::MIN_DWELL.check("device.min_dwell", self.min_dwell)?;
         self.check_rates()

@@ -7,6 +7,7 @@ use crate::fmi::enumeration::Enumeration;
 use crate::fmi::model::Values;
 use crate::fmi::variables::{Kind, Variable};
 use crate::fmi_enumeration;
+use crate::models::limited;
 
 fmi_enumeration! {
     // `device.mode`: the physics' [`DeviceMode`].
@@ -63,18 +64,18 @@ pub fn parameters_from(values: &Values, first: u32) -> Result<DeviceParameters, 
 pub fn parameter_variables() -> Vec<Variable> {
     use Kind::FixedParameter;
     let d = DeviceParameters::default();
-    let positive = |v: Variable| v.range(Some(0.0), None);
+    type P = DeviceParameters;
     vec![
         Variable::enumeration("device.mode", FixedParameter, &DeviceMode::TYPE, "Friction contact mode: unlocked, locked or switched (state-switch law)").start(d.mode.value()),
-        positive(Variable::real("device.actuating_mass", FixedParameter, "kg", "Actuating mass m_a (seed Eq. 14); must be > 0").start(d.actuating_mass)),
-        positive(Variable::real("device.controlled_mass", FixedParameter, "kg", "Controlled mass m_c, the swashplate's share (seed Eq. 14); must be > 0").start(d.controlled_mass)),
-        positive(Variable::real("device.k1", FixedParameter, "N/m", "Spring k1 from the pitch horn to the controlled mass (swashplate); must be > 0").start(d.k1)),
-        positive(Variable::real("device.k2", FixedParameter, "N/m", "Spring k2 from the pitch horn to the actuating mass; must be > 0").start(d.k2)),
-        positive(Variable::real("device.c1", FixedParameter, "N.s/m", "Viscous damper c1 beside k1").start(d.c1)),
-        positive(Variable::real("device.c2", FixedParameter, "N.s/m", "Viscous damper c2 beside k2").start(d.c2)),
-        positive(Variable::real("device.friction_capacity", FixedParameter, "N", "Friction capacity F_max = mu N of the piezo-clamped contact").start(d.friction_capacity)),
-        positive(Variable::real("device.min_dwell", FixedParameter, "s", "Minimum time between two switches of the state-switch law (anti-chattering)").start(d.min_dwell)),
-        positive(Variable::real("device.support_stiffness", FixedParameter, "N/m", "Support spring k_s from the controlled mass (swashplate) to the frame, the servo stiffness; rest at swashplate.position = 0 (0: none, the seed's floating swashplate)").start(d.support_stiffness)),
-        positive(Variable::real("device.support_damping", FixedParameter, "N.s/m", "Viscous damper c_s beside the support spring").start(d.support_damping)),
+        limited(Variable::real("device.actuating_mass", FixedParameter, "kg", "Actuating mass m_a (seed Eq. 14)").start(d.actuating_mass), P::MASS),
+        limited(Variable::real("device.controlled_mass", FixedParameter, "kg", "Controlled mass m_c, the swashplate's share (seed Eq. 14)").start(d.controlled_mass), P::MASS),
+        limited(Variable::real("device.k1", FixedParameter, "N/m", "Spring k1 from the pitch horn to the controlled mass (swashplate)").start(d.k1), P::STIFFNESS),
+        limited(Variable::real("device.k2", FixedParameter, "N/m", "Spring k2 from the pitch horn to the actuating mass").start(d.k2), P::STIFFNESS),
+        limited(Variable::real("device.c1", FixedParameter, "N.s/m", "Viscous damper c1 beside k1").start(d.c1), P::DAMPING),
+        limited(Variable::real("device.c2", FixedParameter, "N.s/m", "Viscous damper c2 beside k2").start(d.c2), P::DAMPING),
+        limited(Variable::real("device.friction_capacity", FixedParameter, "N", "Friction capacity F_max = mu N of the piezo-clamped contact").start(d.friction_capacity), P::FRICTION_CAPACITY),
+        limited(Variable::real("device.min_dwell", FixedParameter, "s", "Minimum time between two switches of the state-switch law (anti-chattering)").start(d.min_dwell), P::MIN_DWELL),
+        limited(Variable::real("device.support_stiffness", FixedParameter, "N/m", "Support spring k_s from the controlled mass (swashplate) to the frame, the servo stiffness; rest at swashplate.position = 0 (0: none, the seed's floating swashplate)").start(d.support_stiffness), P::SUPPORT_STIFFNESS),
+        limited(Variable::real("device.support_damping", FixedParameter, "N.s/m", "Viscous damper c_s beside the support spring").start(d.support_damping), P::DAMPING),
     ]
 }

@@ -13,7 +13,12 @@ use crate::fmi::model::{DefaultExperiment, Model, ModelInfo, StepError, Values};
 use crate::fmi::serialization::{StateReader, StateWriter};
 use crate::fmi::variables::{Kind, Variable};
 use crate::fmi_enumeration;
-use crate::models::device_table;
+use crate::limits::Limits;
+use crate::models::{device_table, limited};
+
+/// `solver.step` of the device: 0.1 us to 0.1 s, the device's exact flow takes any step
+/// within it (its internal steps are further bound by its fastest mode).
+pub const SOLVER_STEP: Limits = Limits::new(1e-7, 0.1, "s");
 
 fmi_enumeration! {
     /// `excitation.mode`: where the pitch-horn motion comes from.
@@ -147,9 +152,9 @@ impl Model for ImpedanceDevice {
         let mut v = device_table::parameter_variables();
         v.extend(vec![
             Variable::enumeration("excitation.mode", FixedParameter, &ExcitationMode::TYPE, "Source of the pitch-horn motion: inputs or built-in harmonic").start(ExcitationMode::Harmonic.value()),
-            Variable::real("excitation.amplitude", FixedParameter, "m", "Amplitude of the built-in harmonic pitch-horn motion").start(1e-3).range(Some(0.0), Some(1.0)),
-            Variable::real("excitation.frequency", FixedParameter, "Hz", "Frequency of the built-in harmonic pitch-horn motion").start(20.0).range(Some(0.0), Some(1e4)),
-            Variable::real("solver.step", FixedParameter, "s", "Largest internal solver step, independent of the communication step").start(1e-3).range(Some(1e-7), Some(0.1)),
+            limited(Variable::real("excitation.amplitude", FixedParameter, "m", "Amplitude of the built-in harmonic pitch-horn motion").start(1e-3), Harmonic::AMPLITUDE),
+            limited(Variable::real("excitation.frequency", FixedParameter, "Hz", "Frequency of the built-in harmonic pitch-horn motion").start(20.0), Harmonic::FREQUENCY),
+            limited(Variable::real("solver.step", FixedParameter, "s", "Largest internal solver step, independent of the communication step").start(1e-3), SOLVER_STEP),
             Variable::real("base.displacement", Input, "m", "Pitch-horn point displacement w_bl (used when excitation.mode = input)").start(0.0),
             Variable::real("base.velocity", Input, "m/s", "Pitch-horn point velocity dw_bl/dt (used when excitation.mode = input)").start(0.0),
             Variable::real("actuator.position", Output, "m", "Actuating mass position x_a"),
@@ -174,11 +179,19 @@ impl Model for ImpedanceDevice {
         let params = device_table::parameters_from(values, 0)?;
         let excitation = match values.enumeration(vr::EXCITATION_MODE) {
             ExcitationMode::Input => Excitation::Input,
-            ExcitationMode::Harmonic => Excitation::Harmonic(Harmonic {
-                amplitude: values.real(vr::EXCITATION_AMPLITUDE),
-                frequency: values.real(vr::EXCITATION_FREQUENCY),
-            }),
+            ExcitationMode::Harmonic => {
+                let h = Harmonic {
+                    amplitude: values.real(vr::EXCITATION_AMPLITUDE),
+                    frequency: values.real(vr::EXCITATION_FREQUENCY),
+                };
+                h.validate().map_err(|e| e.to_string())?;
+                Excitation::Harmonic(h)
+            }
         };
+        let solver_step = values.real(vr::SOLVER_STEP);
+        SOLVER_STEP
+            .check("solver.step", solver_step)
+            .map_err(|e| e.to_string())?;
         let base = excitation.base(values, start_time);
         let (device, state) =
             Device::start(params, start_time, base.as_ref()).map_err(|e| e.to_string())?;
@@ -186,7 +199,7 @@ impl Model for ImpedanceDevice {
             device,
             state,
             excitation,
-            solver_step: values.real(vr::SOLVER_STEP),
+            solver_step,
             start_time,
             time: start_time,
         })

@@ -6,12 +6,30 @@
 //! cannot set Enumerations).
 
 use crate::fmi::registry::Entry;
+use crate::fmi::variables::{VarType, Variable};
 use crate::fmi::variant::Start::Item;
 use crate::fmi::variant::Variant;
+use crate::limits::Limits;
 
 pub mod device_table;
 pub mod impedance_device;
 pub mod rotor_blade;
+
+/// `variable` with the range `limits` (the physics' declaration, [`crate::limits`]): its
+/// `min`/`max` in the model description and fmi2SetReal's check. An infinite end declares none.
+/// A Real's unit must be the declaration's (a table bug, caught by every test that builds it).
+pub(crate) fn limited(variable: Variable, limits: Limits) -> Variable {
+    if let VarType::Real { unit, .. } = &variable.ty {
+        assert_eq!(
+            unit.unwrap_or(""),
+            limits.unit,
+            "{}: the table's unit is not the declared range's",
+            variable.name
+        );
+    }
+    let end = |x: f64| x.is_finite().then_some(x);
+    variable.range(end(limits.min), end(limits.max))
+}
 
 use impedance_device::ImpedanceDevice;
 use rotor_blade::RotorBlade;

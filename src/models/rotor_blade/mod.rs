@@ -71,6 +71,14 @@ impl RotorBlade {
         let controls = controls(values, &refs);
         controls.validate().map_err(|e| e.to_string())?;
         let omega = values.real(refs.modes_rotor_speed);
+        SpinUp::SPEED
+            .check("modes.rotor_speed", omega)
+            .map_err(|e| e.to_string())?;
+        let spin_up = SpinUp {
+            acceleration: values.real(refs.spinup_acceleration),
+            duration: values.real(refs.spinup_duration),
+        };
+        spin_up.validate().map_err(|e| e.to_string())?;
         let modes = blade
             .modes_at(omega, controls.collective, MODE_COUNT)
             .map_err(|e| {
@@ -80,10 +88,7 @@ impl RotorBlade {
             blade,
             modes,
             speed_mode: values.enumeration(refs.speed_mode),
-            spin_up: SpinUp {
-                acceleration: values.real(refs.spinup_acceleration),
-                duration: values.real(refs.spinup_duration),
-            },
+            spin_up,
             refs,
         })
     }
