@@ -659,3 +659,62 @@ fn inputs_set_in_initialization_mode_after_a_get_are_used_for_the_start() {
     assert_eq!(a[0], 100.0);
     assert_eq!(a, b, "the late inputs did not reach the start");
 }
+
+/// A state whose frame and checksum are valid is still checked for content (issue 12): a
+/// non-finite or unreachable time, a stop time before the time, an Enumeration value that is
+/// no item, a parameter out of its range.
+#[test]
+fn a_well_framed_state_with_bad_content_is_refused() {
+    use rotorblade::fmi::serialization::{frame, unframe};
+    let f = at(Phase::StepComplete, "content-a");
+    f.run(0, 1e-3, 5);
+    let mut s: fmi2FMUstate = std::ptr::null_mut();
+    assert_eq!(f.get_state(&mut s), OK);
+    let bytes = f.serialize(s);
+    let guid = guid().into_string().unwrap();
+    let payload = unframe(&guid, &bytes).unwrap().to_vec();
+    // Layout (instance.rs): u32 state, f64 time, f64 start, bool has_stop, f64 stop, u32 count,
+    // then per variable a u32 tag and the value; device.mode (an Enumeration) is the first.
+    let put_f64 =
+        |p: &mut Vec<u8>, at: usize, v: f64| p[at..at + 8].copy_from_slice(&v.to_le_bytes());
+    let cases: Vec<(&str, Box<dyn Fn(&mut Vec<u8>)>)> = vec![
+        ("time NaN", Box::new(move |p| put_f64(p, 4, f64::NAN))),
+        ("time 1e300", Box::new(move |p| put_f64(p, 4, 1e300))),
+        ("time before start", Box::new(move |p| put_f64(p, 4, -1.0))),
+        (
+            "stop before time",
+            Box::new(move |p| {
+                p[20] = 1;
+                put_f64(p, 21, -0.5);
+            }),
+        ),
+        (
+            "mode 99",
+            Box::new(|p| p[37..41].copy_from_slice(&99i32.to_le_bytes())),
+        ),
+        ("actuating mass 0", Box::new(move |p| put_f64(p, 45, 0.0))),
+    ];
+    for (k, (what, mutate)) in cases.iter().enumerate() {
+        let mut p = payload.clone();
+        mutate(&mut p);
+        let g = Fmu::new(&format!("content-{k}"));
+        let mut s2: fmi2FMUstate = std::ptr::null_mut();
+        assert_eq!(g.deserialize(&frame(&guid, &p), &mut s2), ERROR, "{what}");
+        assert!(
+            g.log()
+                .iter()
+                .any(|m| m.contains("serialized FMU state refused")),
+            "{what}: {:?}",
+            g.log()
+        );
+    }
+    // The unchanged payload, framed again, is accepted.
+    let g = Fmu::new("content-ok");
+    let mut s2: fmi2FMUstate = std::ptr::null_mut();
+    assert_eq!(
+        g.deserialize(&frame(&guid, &payload), &mut s2),
+        OK,
+        "{:?}",
+        g.log()
+    );
+}

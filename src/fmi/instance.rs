@@ -9,7 +9,7 @@ use super::logging::Logger;
 use super::model::{Model, StepError, Values};
 use super::serialization::{self, StateReader, StateWriter};
 use super::state_machine::State;
-use super::variables::{Kind, SetPhase, Value, VarType, Variable};
+use super::variables::{Causality, Kind, SetPhase, Value, VarType, Variable, number};
 
 /// Why a call did not succeed: the status to return and the message to log.
 #[derive(Clone, Debug, PartialEq)]
@@ -282,6 +282,12 @@ impl<M: Model> Instance<M> {
         let start_time = r.f64()?;
         let has_stop = r.bool()?;
         let stop = r.f64()?;
+        check_times(
+            time,
+            start_time,
+            has_stop.then_some(stop),
+            M::info().default_experiment.step_size,
+        )?;
         let n = r.u32()? as usize;
         if n != self.vars.len() {
             return Err(format!(
@@ -303,6 +309,13 @@ impl<M: Model> Instance<M> {
                     var.name
                 ));
             }
+            // Content as well as framing: what a set would refuse, a state may not bring in.
+            // Every Enumeration must be an item; parameters and inputs within their ranges.
+            let settable = matches!(var.causality(), Causality::Parameter | Causality::Input);
+            if settable || matches!(var.ty, VarType::Enumeration(_)) {
+                var.check(v)
+                    .map_err(|e| format!("serialized FMU state refused: {e}"))?;
+            }
             values.push(v);
         }
         let values = Values::from_vec(values);
@@ -321,6 +334,41 @@ impl<M: Model> Instance<M> {
             model,
         })
     }
+}
+
+/// The times of a serialized state: finite, `start <= time <= stop`, and a time from which the
+/// model's default communication step still advances (not, e.g., 1e300 s).
+fn check_times(time: f64, start: f64, stop: Option<f64>, step: f64) -> Result<(), String> {
+    let refuse = |what: String| Err(format!("serialized FMU state refused: {what}"));
+    if !(time.is_finite() && start.is_finite()) {
+        return refuse(format!(
+            "time = {time} s, startTime = {start} s must be finite"
+        ));
+    }
+    if time < start - time_tolerance(start) {
+        return refuse(format!(
+            "time = {} s is before startTime = {} s",
+            number(time),
+            number(start)
+        ));
+    }
+    if let Some(stop) = stop
+        && !(stop.is_finite() && stop >= time - time_tolerance(time))
+    {
+        return refuse(format!(
+            "stopTime = {} s is before time = {} s",
+            number(stop),
+            number(time)
+        ));
+    }
+    if time + step == time {
+        return refuse(format!(
+            "time = {} s: a step of {} s no longer advances it",
+            number(time),
+            number(step)
+        ));
+    }
+    Ok(())
 }
 
 fn check_lengths(nvr: usize, nvalues: usize) -> Outcome {
