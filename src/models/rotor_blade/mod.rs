@@ -27,6 +27,7 @@ use crate::fmi::logging::Logger;
 use crate::fmi::model::{DefaultExperiment, Model, ModelInfo, StepError, Values};
 use crate::fmi::serialization::{StateReader, StateWriter};
 use crate::fmi::variables::Variable;
+use crate::limits::number;
 use mapping::{aero_config, config, controls};
 use saved_state::SavedState;
 
@@ -94,6 +95,27 @@ impl RotorBlade {
     }
 }
 
+/// An initialization that failed, naming the variables it depends on: a static solution that
+/// does not exist (or a singular stiffness) is the parameters' doing, e.g. gravity on a blade at
+/// rest whose hinges and pitch restraint hold nothing.
+fn start_error(e: BladeError, start: InitialState, values: &Values, r: &Refs) -> String {
+    match e {
+        BladeError::NoEquilibrium { .. } | BladeError::Singular { .. } => {
+            let what = match start {
+                InitialState::Steady => "initial.state = steady: the static equilibrium",
+                InitialState::Undeformed => "the initial static solution",
+            };
+            format!(
+                "{what} under environment.gravity = {} m/s2 failed: {e}; \
+                 what holds the blade against it (hub.flap_hinge_stiffness, hub.lag_hinge_stiffness, \
+                 device.support_stiffness) is too weak for it, or set environment.gravity = 0",
+                number(values.real(r.gravity))
+            )
+        }
+        _ => e.to_string(),
+    }
+}
+
 /// A Newton failure or a singular matrix may pass with a smaller step: the importer can retry
 /// (fmi2Discard); anything else leaves the instance unusable (fmi2Error).
 fn step_error(e: BladeError) -> StepError {
@@ -137,7 +159,7 @@ impl Model for RotorBlade {
         } else {
             model.blade.initialize(start_time, &inputs)
         }
-        .map_err(|e| e.to_string())?;
+        .map_err(|e| start_error(e, start, values, &model.refs))?;
         Ok(model)
     }
 
