@@ -48,7 +48,7 @@ demo: venv fmu
 	$(PY) examples/seed_case.py
 	$(PY) examples/articulated_case.py
 	mkdir -p results
-	cargo run --release --example campbell -- results/campbell.csv
+	cargo run --release -p campbell -- results/campbell.csv
 	$(PY) examples/campbell_plot.py results/campbell.csv
 	$(PY) examples/device_hover.py
 

@@ -1,12 +1,12 @@
 #!/usr/bin/env python3
-"""Campbell diagram of the seed blade from the CSV of `examples/campbell.rs`.
+"""Campbell diagram of the seed blade from the CSV of `examples/campbell/src/main.rs`.
 
 Frequency (Hz, rotating frame) against rotor speed (rad/s): one marker per mode and speed,
 coloured by the mode's kind (flap, lag, torsion, axial); dashed per-rev lines 1/rev to 8/rev
 (f = n Omega / 2 pi); the seed's operating speed, 206 rad/s, marked. Where a per-rev line crosses
 a mode at the operating speed, that harmonic of the rotor speed would drive the mode at resonance.
 
-    cargo run --release --example campbell -- results/campbell.csv
+    cargo run --release -p campbell -- results/campbell.csv
     .venv/bin/python examples/campbell_plot.py [results/campbell.csv] [-o results/campbell.png]
 """
 

@@ -6,7 +6,9 @@
 
 use std::f64::consts::TAU;
 
-use crate::device::{BaseMotion, Device, DeviceState, FirstOrderHold, Harmonic, analytic};
+use crate::device::{
+    BaseMotion, Device, DeviceError, DeviceState, FirstOrderHold, Harmonic, analytic,
+};
 use crate::fmi::enumeration::Enumeration;
 use crate::fmi::logging::Logger;
 use crate::fmi::model::{DefaultExperiment, Model, ModelInfo, StepError, Values};
@@ -235,7 +237,11 @@ impl Model for ImpedanceDevice {
         self.device.log_events(log_events);
         self.device
             .step(&mut self.state, time, step, self.solver_step, base.as_ref())
-            .map_err(|e| StepError::Error(e.to_string()))?;
+            .map_err(|e| match e {
+                // A shorter communication step passes: the importer may retry (fmi2Discard).
+                DeviceError::TooManySteps { .. } => StepError::Discard(e.to_string()),
+                _ => StepError::Error(e.to_string()),
+            })?;
         if log_events {
             for e in self.device.take_events() {
                 log.debug(

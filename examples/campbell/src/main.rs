@@ -3,7 +3,7 @@
 //! 5 rad/s, from the linearization about the centrifugal equilibrium at each speed
 //! (`BladeModel::modes`). Frequencies are damped frequencies in the rotating frame, Hz.
 //!
-//! `cargo run --release --example campbell -- results/campbell.csv` writes a tidy CSV (one row
+//! `cargo run --release -p campbell -- results/campbell.csv` writes a tidy CSV (one row
 //! per speed and mode: `omega_rad_s,mode,frequency_hz,damping_ratio,kind`, mode 1 the lowest at
 //! that speed, kind the motion holding most of the mode's kinetic energy) and prints the modes
 //! at rest and at the seed's operating speed (206 rad/s, off the grid). `examples/campbell_plot.py` draws it.
