@@ -677,7 +677,8 @@ fn a_well_framed_state_with_bad_content_is_refused() {
     // then per variable a u32 tag and the value; device.mode (an Enumeration) is the first.
     let put_f64 =
         |p: &mut Vec<u8>, at: usize, v: f64| p[at..at + 8].copy_from_slice(&v.to_le_bytes());
-    let cases: Vec<(&str, Box<dyn Fn(&mut Vec<u8>)>)> = vec![
+    type Mutation = Box<dyn Fn(&mut Vec<u8>)>;
+    let cases: Vec<(&str, Mutation)> = vec![
         ("time NaN", Box::new(move |p| put_f64(p, 4, f64::NAN))),
         ("time 1e300", Box::new(move |p| put_f64(p, 4, 1e300))),
         ("time before start", Box::new(move |p| put_f64(p, 4, -1.0))),
