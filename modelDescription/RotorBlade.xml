@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RotorBlade" guid="{d0550b37-ba03-2096-4135-60c341b590b7}" description="Rotating elastic helicopter blade: nonlinear flap-lag-torsion-extension (Hodges-Dowell), finite elements, generalized-alpha" generationTool="RotorBlade fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RotorBlade" guid="{20c060c3-9a87-d5cb-04c3-0670d8e31312}" description="Rotating elastic helicopter blade: nonlinear flap-lag-torsion-extension (Hodges-Dowell), finite elements, generalized-alpha" generationTool="RotorBlade fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RotorBlade" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -158,7 +158,7 @@
       <Real unit="N.m2" min="0.001" max="1e9" start="304.7"/>
     </ScalarVariable>
     <ScalarVariable name="blade.EA" valueReference="5" description="Axial stiffness EA (E = 73.1 GPa times the seed's A)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" min="1" max="1e11" start="1.52779e7"/>
+      <Real unit="N" min="1" max="1e12" start="1.52779e7"/>
     </ScalarVariable>
     <ScalarVariable name="blade.k_m1_sq" valueReference="6" description="Thickness-wise mass radius of gyration squared k_m1^2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2" min="0" max="1" start="7.217e-7"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RotorBladeArticulatedDevice" guid="{c0e9954c-71ce-122f-06ed-fa5d7df8ef39}" description="RotorBlade preset to the articulated hub with the impedance control device in place of the pitch link, rotor speed from the inputs and a steady start (for importers such as OSP libcosim that cannot set Enumerations)" generationTool="RotorBlade fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RotorBladeArticulatedDevice" guid="{9bbd3909-cafc-ac15-f8f4-dbeb7f5320bc}" description="RotorBlade preset to the articulated hub with the impedance control device in place of the pitch link, rotor speed from the inputs and a steady start (for importers such as OSP libcosim that cannot set Enumerations)" generationTool="RotorBlade fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RotorBladeArticulatedDevice" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -158,7 +158,7 @@
       <Real unit="N.m2" min="0.001" max="1e9" start="304.7"/>
     </ScalarVariable>
     <ScalarVariable name="blade.EA" valueReference="5" description="Axial stiffness EA (E = 73.1 GPa times the seed's A)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" min="1" max="1e11" start="1.52779e7"/>
+      <Real unit="N" min="1" max="1e12" start="1.52779e7"/>
     </ScalarVariable>
     <ScalarVariable name="blade.k_m1_sq" valueReference="6" description="Thickness-wise mass radius of gyration squared k_m1^2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2" min="0" max="1" start="7.217e-7"/>

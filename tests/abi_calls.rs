@@ -415,7 +415,7 @@ fn instantiate_checks_guid_type_and_name() {
 #[test]
 fn bad_parameters_are_refused_naming_variable_and_range() {
     let cases: [(&str, u32, f64, &str); 4] = [
-        ("neg-mass", vr::ACTUATING_MASS, -1.0, ">= 0"),
+        ("neg-mass", vr::ACTUATING_MASS, -1.0, "[0.001, 100]"),
         ("nan-k1", vr::K1, f64::NAN, "finite"),
         ("zero-step", vr::SOLVER_STEP, 0.0, "[1e-7, 0.1]"),
         ("neg-step", vr::SOLVER_STEP, -1e-3, "[1e-7, 0.1]"),

@@ -89,8 +89,9 @@ impl SectionProperties {
     /// `blade.EI_flap`, `blade.EI_lag`, `blade.GJ`: 1e-3 N m^2 (a thin film) to 1e9 N m^2, a
     /// hundred times a full-scale blade's lag stiffness (about 1e7 N m^2).
     pub const BENDING: Limits = Limits::new(1e-3, 1e9, "N.m2");
-    /// `blade.EA`: 1 N to 1e11 N, a steel section of half a square metre.
-    pub const AXIAL: Limits = Limits::new(1.0, 1e11, "N");
+    /// `blade.EA`: 1 N to 1e12 N, a steel section of 5 m^2 (a full-scale blade: about 1e9 N;
+    /// the rigid-blade checks take the seed's 1.5e7 N times 1e4).
+    pub const AXIAL: Limits = Limits::new(1.0, 1e12, "N");
     /// `blade.k_m1_sq`, `blade.k_m2_sq`, `blade.k_A_sq`: 0 to 1 m^2 (a radius of gyration of
     /// 1 m, half the largest chord); the mass radii are further bound by the chord.
     pub const GYRATION_SQ: Limits = Limits::new(0.0, 1.0, "m2");

@@ -490,6 +490,17 @@ mod tests {
         let e = v.check(Value::Real(f64::NAN)).unwrap_err();
         assert!(e.contains("device.k1") && e.contains("finite"), "{e}");
         assert!(v.check(Value::Real(3.0)).is_ok());
+        // Large and small numbers in scientific notation, never 309 digits (issue 12).
+        let w = Variable::real("blade.EA", Kind::FixedParameter, "N", "")
+            .start(1.0)
+            .range(Some(1.0), Some(1e12));
+        let e = w.check(Value::Real(1e308)).unwrap_err();
+        assert_eq!(
+            e,
+            "blade.EA = 1e308 N is out of range; allowed: [1, 1e12] N"
+        );
+        let e = w.check(Value::Real(1e-300)).unwrap_err();
+        assert!(e.contains("= 1e-300 N"), "{e}");
     }
 
     #[test]
