@@ -13,6 +13,10 @@ pub const DEFAULT_MESH_GRADING: f64 = 8.0;
 /// Standard gravity, m/s^2: the force scale of the Newton tolerance (`m R g`).
 pub const STANDARD_GRAVITY: f64 = 9.80665;
 
+/// Default `solver.tolerance`: see theory/time_integration.md §4 (the seed and articulated
+/// cases stay at `solver.step`, their estimate peaking well below it).
+pub const DEFAULT_TOLERANCE: f64 = 1e-3;
+
 /// Numerical settings of the time integration (theory/time_integration.md §1, §2, §4).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct SolverSettings {
@@ -26,6 +30,13 @@ pub struct SolverSettings {
     pub max_iterations: usize,
     /// Relative change of the rotor-speed terms of the iteration matrix that triggers a rebuild.
     pub tangent_refresh: f64,
+    /// Local error tolerance of a step, relative and absolute (`solver.tolerance`): the RMS
+    /// over the free unknowns of the step's error estimate, each scaled by
+    /// `tolerance (unit + |q|)` (unit: R for displacements, 1 rad for rotations), is held at
+    /// or below 1 (theory/time_integration.md §4).
+    pub tolerance: f64,
+    /// Smallest internal step the step-size control may take, s (`solver.min_step`).
+    pub min_step: f64,
 }
 
 impl Default for SolverSettings {
@@ -36,6 +47,8 @@ impl Default for SolverSettings {
             newton_tolerance: 1e-4,
             max_iterations: 25,
             tangent_refresh: 0.1,
+            tolerance: DEFAULT_TOLERANCE,
+            min_step: 1e-6,
         }
     }
 }
@@ -186,6 +199,16 @@ impl BladeConfig {
                 "solver.tangent_refresh",
                 s.tangent_refresh,
                 "in (0, 1]",
+            ));
+        }
+        if !(s.tolerance.is_finite() && s.tolerance >= 1e-10 && s.tolerance <= 1.0) {
+            return Err(invalid("solver.tolerance", s.tolerance, "in [1e-10, 1]"));
+        }
+        if !(s.min_step.is_finite() && s.min_step >= 1e-9 && s.min_step <= s.step) {
+            return Err(invalid(
+                "solver.min_step",
+                s.min_step,
+                "in [1e-9 s, solver.step]",
             ));
         }
         Ok(())

@@ -17,6 +17,13 @@ pub enum BladeError {
         iterations: usize,
         error: f64,
     },
+    /// A step that failed (Newton, a singular matrix or a non-finite state) even at the
+    /// smallest internal step the step-size control may take (`solver.min_step`).
+    StepTooSmall {
+        time: f64,
+        step: f64,
+        cause: Box<BladeError>,
+    },
     /// A non-finite number appeared in the state or residual.
     NonFinite { time: f64 },
     /// The iteration (or another) matrix is singular.
@@ -48,6 +55,10 @@ impl fmt::Display for BladeError {
             } => write!(
                 f,
                 "blade Newton iterations failed at t = {time} s after {iterations} iterations (error {error:.3e} in tolerance units); try a smaller solver.step"
+            ),
+            Self::StepTooSmall { time, step, cause } => write!(
+                f,
+                "blade step from t = {time} s failed with the internal step reduced to {step:.3e} s (solver.min_step): {cause}; lower solver.min_step, or check the inputs and parameters"
             ),
             Self::NonFinite { time } => write!(f, "blade state became non-finite at t = {time} s"),
             Self::Singular { time, what } => write!(f, "singular {what} at t = {time} s"),

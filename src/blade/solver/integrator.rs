@@ -9,7 +9,7 @@
 #![allow(clippy::needless_range_loop)]
 
 use super::gen_alpha::GenAlpha;
-use crate::blade::assembly::Structure;
+use crate::blade::assembly::{DOF_PER_NODE, Structure};
 use crate::blade::element::Drive;
 use crate::blade::{BladeError, BladeState, SolverSettings, TangentAnchor};
 use crate::device::Device;
@@ -45,6 +45,13 @@ pub struct Integrator {
     pub(super) iteration_anchor: Option<TangentAnchor>,
     /// 1 / (length unit of the row): the error norm in force units.
     pub(super) inv_units: Vec<f64>,
+    /// The unit of each unknown, the absolute scale of the step-size control's tolerance
+    /// ([`dof_units`]).
+    pub(super) dof_units: Vec<f64>,
+    /// The state before the substep being tried (restored when it is rejected).
+    pub(super) retry: BladeState,
+    /// The largest scaled error estimate of the substeps of the step being tried.
+    pub(super) step_error: f64,
     pub(super) work: Work,
     pub(super) backup: BladeState,
     /// Factored mass matrix of the undeformed blade (acceleration jumps at input changes).
@@ -76,6 +83,7 @@ impl Integrator {
     pub fn new(structure: &Structure, solver: SolverSettings) -> Result<Self, BladeError> {
         let n = structure.ndof;
         let inv_units = structure.row_units().iter().map(|u| 1.0 / u).collect();
+        let dof_units = dof_units(structure);
         let mut mass0 = BorderedBand::new(n, structure.hinge_dofs, 15, 15);
         let zero = vec![0.0; n];
         structure.jacobian(
@@ -106,6 +114,9 @@ impl Integrator {
             iteration: BorderedBand::new(n, structure.hinge_dofs, 15, 15),
             iteration_anchor: None,
             inv_units,
+            dof_units,
+            retry: BladeState::zeros(n),
+            step_error: 0.0,
             work: Work {
                 q: vec![0.0; n],
                 qd: vec![0.0; n],
@@ -123,4 +134,29 @@ impl Integrator {
             device_log: None,
         })
     }
+}
+
+/// The unit of each unknown, the absolute scale of the step-size control's tolerance
+/// (theory/time_integration.md §4): R for displacements, 1 rad for the slopes, the twist and
+/// the hinge angles, and 1 rad over the shorter adjacent element's length for the twist rate
+/// (whose error moves the twist inside the element by about that times the length).
+fn dof_units(st: &Structure) -> Vec<f64> {
+    let nodes = st.element_dofs / DOF_PER_NODE;
+    let node_length = |k: usize| {
+        let left = k.checked_sub(1).and_then(|e| st.elements.get(e));
+        let right = st.elements.get(k).filter(|_| k + 1 < nodes);
+        [left, right]
+            .into_iter()
+            .flatten()
+            .map(|e| e.length)
+            .fold(f64::INFINITY, f64::min)
+    };
+    (0..st.ndof)
+        .map(|i| match i % DOF_PER_NODE {
+            _ if i >= st.element_dofs => 1.0,
+            0 | 2 | 4 => st.length,
+            7 => 1.0 / node_length(i / DOF_PER_NODE).min(st.length),
+            _ => 1.0,
+        })
+        .collect()
 }

@@ -1,11 +1,13 @@
-//! The integrator (theory/time_integration.md §4): a communication step `[t0, t0 + H]` in
-//! `ceil(H / solver.step)` equal substeps with the inputs held, each a generalized-alpha step
-//! solved by Newton; a substep that fails is halved (a few times) before the failure is
-//! reported; the spin-up schedule's end is a breakpoint. The top of the solver: `step` ->
-//! `advance_across` (the breakpoint) -> `advance` (halving) -> `substep` (one generalized-alpha
-//! step by [`newton`](super::newton), with the device by
-//! [`device_coupling`](super::device_coupling)); the scratch it works in is
-//! [`Integrator`]'s (`integrator.rs`).
+//! The integrator (theory/time_integration.md §4): a communication step `[t0, t0 + H]` on the
+//! grid of `ceil(H / solver.step)` equal substeps with the inputs held, each grid interval in
+//! controlled steps ([`step_control`](super::step_control)): one step to the grid point when its
+//! error estimate is within `solver.tolerance`, else shorter ones (and shorter after a Newton
+//! failure) down to `solver.min_step`, the grid point hit exactly; a substep whose Newton fails
+//! is halved (a few times) first; the spin-up schedule's end is a breakpoint. The top of the
+//! solver: `step` -> `controlled_to` (the step-size control) -> `advance_across` (the
+//! breakpoint) -> `advance` (halving) -> `substep` (one generalized-alpha step by
+//! [`newton`](super::newton), with the device by [`device_coupling`](super::device_coupling));
+//! the scratch it works in is [`Integrator`]'s (`integrator.rs`).
 
 // Loops over several parallel per-unknown vectors read clearer with an index.
 #![allow(clippy::needless_range_loop)]
@@ -13,6 +15,7 @@
 use super::device_coupling::DeviceSubstep;
 use super::integrator::Integrator;
 use super::newton::{DT_REUSE_TOLERANCE, REBUILD_CONTRACTION};
+use super::step_control;
 use crate::blade::assembly::Structure;
 use crate::blade::config::invalid;
 use crate::blade::element::Drive;
@@ -24,11 +27,18 @@ const MAX_SPLITS: usize = 5;
 /// A substep ending this close to the spin-up schedule's end (as a fraction of `solver.step`)
 /// ends at it (so that no sliver of a substep is left).
 const BREAKPOINT_SNAP: f64 = 1e-6;
+/// A step within this fraction of the distance to the next grid point ends at it (the grid's
+/// spacing and the distance differ by the rounding of the communication points).
+const STEP_SNAP: f64 = 1e-9;
 
 /// What one [`BladeModel::step`](crate::blade::BladeModel::step) did.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct StepReport {
+    /// Accepted substeps (controlled steps; a step across the spin-up's end counts once).
     pub substeps: usize,
+    /// Substeps rejected by the step-size control: on the error estimate or because Newton
+    /// failed even halved (`halvings`).
+    pub rejected: usize,
     /// Substeps that had to be halved for Newton to converge.
     pub halvings: usize,
     pub newton_iterations: usize,
@@ -41,8 +51,9 @@ pub struct StepReport {
 }
 
 impl Integrator {
-    /// Advances from `t0` (the state's time) to `t0 + h` in equal substeps of at most
-    /// `solver.step`, with the inputs held. On error the state is left at `t0`.
+    /// Advances from `t0` (the state's time) to `t0 + h` on the grid of equal substeps of at
+    /// most `solver.step`, each in controlled steps, with the inputs held. On error the state
+    /// is left at `t0`.
     pub fn step(
         &mut self,
         st: &Structure,
@@ -70,27 +81,33 @@ impl Integrator {
             std::mem::swap(state, &mut self.backup);
             return Err(e);
         }
-        let mut report = StepReport {
-            substeps: n_sub,
-            ..Default::default()
-        };
+        let mut report = StepReport::default();
         let start_refreshes = self.refreshes;
         let start_halvings = self.halvings;
         let start_refits = self.device_refits;
         let start_fallbacks = self.device_fallbacks;
         let breakpoint = schedule_breakpoint(inputs);
+        // The controlled step, at most the grid's `dt`; each communication step starts at `dt`
+        // (the inputs may have jumped), so that the steps are a function of the state.
+        let mut h_next = dt;
         for i in 0..n_sub {
-            let t1 = if i + 1 == n_sub {
+            let grid = if i + 1 == n_sub {
                 t0 + h
             } else {
                 t0 + (i + 1) as f64 * dt
             };
-            match self.advance_across(st, state, inputs, t1, t0, breakpoint) {
-                Ok(k) => report.newton_iterations += k,
-                Err(e) => {
-                    std::mem::swap(state, &mut self.backup);
-                    return Err(e);
-                }
+            if let Err(e) = self.controlled_to(
+                st,
+                state,
+                inputs,
+                grid,
+                t0,
+                breakpoint,
+                &mut h_next,
+                &mut report,
+            ) {
+                std::mem::swap(state, &mut self.backup);
+                return Err(e);
             }
         }
         report.tangent_refreshes = self.refreshes - start_refreshes;
@@ -98,6 +115,83 @@ impl Integrator {
         report.device_refits = self.device_refits - start_refits;
         report.device_fallbacks = self.device_fallbacks - start_fallbacks;
         Ok(report)
+    }
+
+    /// Advances from the state's time to the grid point `grid` in controlled steps: the step
+    /// `h_next` (at most the grid's spacing), shrunk on a rejection (error estimate above the
+    /// tolerance, or Newton failing even halved) and grown back after accepted steps; the
+    /// remainder to the grid point is split evenly so that it is hit exactly. With no rejection
+    /// and no estimate above `SAFETY^3` this is one step to `grid`.
+    #[allow(clippy::too_many_arguments)]
+    fn controlled_to(
+        &mut self,
+        st: &Structure,
+        state: &mut BladeState,
+        inputs: &BladeInputs,
+        grid: f64,
+        t_start: f64,
+        breakpoint: Option<f64>,
+        h_next: &mut f64,
+        report: &mut StepReport,
+    ) -> Result<(), BladeError> {
+        let h_max = self.solver.step.max(grid - state.time);
+        let h_min = self.solver.min_step;
+        loop {
+            let ta = state.time;
+            let remaining = grid - ta;
+            // The rest of the grid interval in equal steps of at most `h_next`.
+            let t1 = if remaining <= *h_next * (1.0 + STEP_SNAP) {
+                grid
+            } else {
+                ta + remaining / (remaining / *h_next).ceil()
+            };
+            let h_try = t1 - ta;
+            self.retry.clone_from(state);
+            let log_len = self.device_log.as_ref().map_or(0, Vec::len);
+            self.step_error = 0.0;
+            let err = match self.advance_across(st, state, inputs, t1, t_start, breakpoint) {
+                Ok(k) => {
+                    report.newton_iterations += k;
+                    self.step_error
+                }
+                Err(
+                    e @ (BladeError::NewtonFailure { .. }
+                    | BladeError::NonFinite { .. }
+                    | BladeError::Singular { .. }),
+                ) => {
+                    if h_try <= h_min * (1.0 + STEP_SNAP) {
+                        return Err(BladeError::StepTooSmall {
+                            time: ta,
+                            step: h_try,
+                            cause: Box::new(e),
+                        });
+                    }
+                    f64::INFINITY
+                }
+                Err(e) => return Err(e),
+            };
+            if err <= 1.0 || h_try <= h_min * (1.0 + STEP_SNAP) {
+                // Accepted (at the smallest step even above the tolerance).
+                report.substeps += 1;
+                *h_next = step_control::next_step(h_try, err).min(h_max);
+                if t1 == grid {
+                    return Ok(());
+                }
+                continue;
+            }
+            // Rejected: back to the substep's start and retry shorter.
+            std::mem::swap(state, &mut self.retry);
+            if let Some(log) = &mut self.device_log {
+                log.truncate(log_len);
+            }
+            report.rejected += 1;
+            let shrunk = if err.is_finite() {
+                step_control::next_step(h_try, err)
+            } else {
+                step_control::FAILURE_FACTOR * h_try
+            };
+            *h_next = shrunk.max(h_min);
+        }
     }
 
     /// Advances from the state's time to `t1`, located at the schedule's `breakpoint`: a
@@ -362,6 +456,7 @@ impl Integrator {
                         }
                         None => k,
                     };
+                    self.step_error = self.step_error.max(self.local_error(st, state, dt));
                     let w = &self.work;
                     self.coeffs.accept(state, &w.q, &w.qd, &w.qdd);
                     state.time = t1;

@@ -90,6 +90,8 @@ pub(super) fn config(values: &Values, r: &Refs) -> Result<BladeConfig, String> {
             step: v(r.solver_step),
             rho_inf: v(r.rho_inf),
             newton_tolerance: v(r.newton_tolerance),
+            tolerance: v(r.solver_tolerance),
+            min_step: v(r.min_step),
             ..defaults.solver
         },
     })

@@ -60,6 +60,9 @@ pub struct RotorBlade {
     refs: Refs,
     speed_mode: RotorSpeedMode,
     spin_up: SpinUp,
+    /// Accepted and rejected internal steps and Newton iterations since the initialization (or
+    /// the last restored state): not part of the FMU state, they count this instance's work.
+    counters: [f64; 3],
 }
 
 impl RotorBlade {
@@ -85,6 +88,7 @@ impl RotorBlade {
                 duration: values.real(refs.spinup_duration),
             },
             refs,
+            counters: [0.0; 3],
         })
     }
 }
@@ -93,9 +97,9 @@ impl RotorBlade {
 /// (fmi2Discard); anything else leaves the instance unusable (fmi2Error).
 fn step_error(e: BladeError) -> StepError {
     match e {
-        BladeError::NewtonFailure { .. } | BladeError::Singular { .. } => {
-            StepError::Discard(e.to_string())
-        }
+        BladeError::NewtonFailure { .. }
+        | BladeError::Singular { .. }
+        | BladeError::StepTooSmall { .. } => StepError::Discard(e.to_string()),
         _ => StepError::Error(e.to_string()),
     }
 }
@@ -114,7 +118,7 @@ impl Model for RotorBlade {
             },
             log_categories: &[(
                 "logSolver",
-                "Newton iterations, step halvings and tangent refreshes of each communication step",
+                "Substeps, rejected substeps, Newton iterations, step halvings and tangent refreshes of each communication step",
             )],
         }
     }
@@ -148,6 +152,9 @@ impl Model for RotorBlade {
         }
         let o = self.blade.outputs();
         values.set_boolean(self.refs.device_engaged, o.device.engaged);
+        for (vr, count) in self.refs.solver_counters.iter().zip(self.counters) {
+            values.set_real(*vr, count);
+        }
         for (vr, f) in &self.refs.scalar_outputs {
             values.set_real(*vr, f(&o));
         }
@@ -167,12 +174,15 @@ impl Model for RotorBlade {
     ) -> Result<(), StepError> {
         let inputs = self.inputs(values);
         let report = self.blade.step(time, step, &inputs).map_err(step_error)?;
+        self.counters[0] += report.substeps as f64;
+        self.counters[1] += report.rejected as f64;
+        self.counters[2] += report.newton_iterations as f64;
         if log.enabled("logSolver") {
             log.debug(
                 "logSolver",
                 &format!(
-                    "t = {time} s + {step} s: {} substeps, {} Newton iterations, {} halvings, {} tangent refreshes",
-                    report.substeps, report.newton_iterations, report.halvings, report.tangent_refreshes
+                    "t = {time} s + {step} s: {} substeps, {} rejected, {} Newton iterations, {} halvings, {} tangent refreshes",
+                    report.substeps, report.rejected, report.newton_iterations, report.halvings, report.tangent_refreshes
                 ),
             );
         }

@@ -59,6 +59,10 @@ pub struct Refs {
     pub(super) solver_step: u32,
     pub(super) rho_inf: u32,
     pub(super) newton_tolerance: u32,
+    pub(super) solver_tolerance: u32,
+    pub(super) min_step: u32,
+    /// `solver.steps`, `solver.rejected_steps`, `solver.newton_iterations`.
+    pub(super) solver_counters: [u32; 3],
     pub(super) modes_rotor_speed: u32,
     pub(super) aero_enabled: u32,
     pub(super) air_density: u32,

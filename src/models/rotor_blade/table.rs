@@ -106,6 +106,8 @@ fn rotor(b: &mut Builder, r: &mut Refs) {
     r.initial_state = b.add(Variable::enumeration("initial.state", FixedParameter, &InitialState::TYPE, "How the blade starts: undeformed at rest, or in the static equilibrium at the start speed").start(InitialState::Undeformed.value()));
     r.solver_step = b.add(Variable::real("solver.step", FixedParameter, "s", "Largest internal time step of the generalized-alpha integrator (seed: 1 ms)").start(c.solver.step).range(Some(1e-7), Some(0.1)));
     r.rho_inf = b.add(Variable::real("solver.rho_inf", FixedParameter, "", "Spectral radius at infinite frequency of the generalized-alpha scheme (1: no numerical damping)").start(c.solver.rho_inf).range(pos, Some(1.0)));
+    r.solver_tolerance = b.add(Variable::real("solver.tolerance", FixedParameter, "", "Local error tolerance of the internal steps, relative and absolute: the RMS over the unknowns of each step's error estimate, scaled by solver.tolerance (unit + |q|) with unit blade.length for displacements, 1 rad over the element length for the twist rate and 1 rad for rotations, is held below 1 by shrinking the step (never above solver.step)").start(c.solver.tolerance).range(Some(1e-10), Some(1.0)));
+    r.min_step = b.add(Variable::real("solver.min_step", FixedParameter, "s", "Smallest internal step the step-size control may take; a step that fails below it ends in fmi2Discard").start(c.solver.min_step).range(Some(1e-9), Some(0.1)));
     r.newton_tolerance = b.add(Variable::real("solver.newton_tolerance", FixedParameter, "", "Newton tolerance as a fraction of the blade's weight m R g").start(c.solver.newton_tolerance).range(Some(1e-12), Some(0.5)));
 }
 

@@ -92,6 +92,11 @@ pub(super) fn outputs(b: &mut Builder, r: &mut Refs) {
         let vr = b.add(Variable::real(name, Output, unit, desc));
         r.scalar_outputs.push((vr, f));
     }
+    r.solver_counters = [
+        b.add(Variable::real("solver.steps", Output, "", "Internal steps of the blade's integrator accepted since the initialization (or the last fmi2SetFMUstate)")),
+        b.add(Variable::real("solver.rejected_steps", Output, "", "Internal steps rejected by the step-size control (error estimate above solver.tolerance, or Newton failing) since the initialization (or the last fmi2SetFMUstate)")),
+        b.add(Variable::real("solver.newton_iterations", Output, "", "Newton iterations of the blade's integrator since the initialization (or the last fmi2SetFMUstate)")),
+    ];
     r.device_engaged = b.add(Variable::boolean("device.engaged", Output, "Whether the device's friction contact is engaged (device.pitch_link = device)"));
     let per_station: [(&str, &'static str, &str, StationOutput); 16] = [
         ("flap", "m", "Flap deflection w", |o, k| o.stations[k].flap),
