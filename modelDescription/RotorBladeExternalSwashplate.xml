@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RotorBladeExternalSwashplate" guid="{d9aac6eb-71a0-e5dc-222e-23e76fcca420}" description="RotorBlade preset to the articulated hub with the impedance control device in place of the pitch link and its swashplate external (swashplate.position_input, swashplate.velocity_input in, pitch_link.force out), rotor speed from the inputs and a steady start (for importers such as OSP libcosim that cannot set Enumerations)" generationTool="RotorBlade fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RotorBladeExternalSwashplate" guid="{7641eeba-49a6-4819-8b03-aa24b2385653}" description="RotorBlade preset to the articulated hub with the impedance control device in place of the pitch link and its swashplate external (swashplate.position_input, swashplate.velocity_input in, pitch_link.force out), rotor speed from the inputs and a steady start (for importers such as OSP libcosim that cannot set Enumerations)" generationTool="RotorBlade fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RotorBladeExternalSwashplate" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -138,7 +138,7 @@
     <Category name="logStatusError" description="Messages of calls that return fmi2Error"/>
     <Category name="logStatusFatal" description="Messages of calls that return fmi2Fatal"/>
     <Category name="logCalls" description="Every FMI function call with its arguments"/>
-    <Category name="logSolver" description="Newton iterations, step halvings and tangent refreshes of each communication step"/>
+    <Category name="logSolver" description="Substeps, rejected substeps, Newton iterations, step halvings and tangent refreshes of each communication step"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="15" stepSize="0.001"/>
   <ModelVariables>
@@ -289,914 +289,927 @@
     <ScalarVariable name="solver.rho_inf" valueReference="48" description="Spectral radius at infinite frequency of the generalized-alpha scheme (1: no numerical damping)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.9"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.newton_tolerance" valueReference="49" description="Newton tolerance as a fraction of the blade's weight m R g" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.tolerance" valueReference="49" description="Local error tolerance of the internal steps, relative and absolute: the RMS over the unknowns of each step's error estimate, scaled by solver.tolerance (unit + |q|) with unit blade.length for displacements, 1 rad over the element length for the twist rate and 1 rad for rotations, is held below 1 by shrinking the step (never above solver.step)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-10" max="1" start="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.min_step" valueReference="50" description="Smallest internal step the step-size control may take; a step that fails below it ends in fmi2Discard" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="1e-9" max="0.1" start="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.newton_tolerance" valueReference="51" description="Newton tolerance as a fraction of the blade's weight m R g" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-12" max="0.5" start="1e-4"/>
     </ScalarVariable>
-    <ScalarVariable name="modes.rotor_speed" valueReference="50" description="Rotor speed at which the mode[k] frequencies and damping ratios are computed (linearization about the static equilibrium at the start's collective, with the aerodynamics when on)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="modes.rotor_speed" valueReference="52" description="Rotor speed at which the mode[k] frequencies and damping ratios are computed (linearization about the static equilibrium at the start's collective, with the aerodynamics when on)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0" max="10000" start="206"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].frequency" valueReference="51" description="Damped natural frequency of mode 1 at modes.rotor_speed (rotating frame)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].frequency" valueReference="53" description="Damped natural frequency of mode 1 at modes.rotor_speed (rotating frame)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].damping_ratio" valueReference="52" description="Damping ratio of mode 1 at modes.rotor_speed" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].damping_ratio" valueReference="54" description="Damping ratio of mode 1 at modes.rotor_speed" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mode[1].kind" valueReference="53" description="Motion that dominates mode 1" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[1].kind" valueReference="55" description="Motion that dominates mode 1" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Enumeration declaredType="ModeKind"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].frequency" valueReference="54" description="Damped natural frequency of mode 2 at modes.rotor_speed (rotating frame)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].frequency" valueReference="56" description="Damped natural frequency of mode 2 at modes.rotor_speed (rotating frame)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].damping_ratio" valueReference="55" description="Damping ratio of mode 2 at modes.rotor_speed" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].damping_ratio" valueReference="57" description="Damping ratio of mode 2 at modes.rotor_speed" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mode[2].kind" valueReference="56" description="Motion that dominates mode 2" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[2].kind" valueReference="58" description="Motion that dominates mode 2" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Enumeration declaredType="ModeKind"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].frequency" valueReference="57" description="Damped natural frequency of mode 3 at modes.rotor_speed (rotating frame)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].frequency" valueReference="59" description="Damped natural frequency of mode 3 at modes.rotor_speed (rotating frame)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].damping_ratio" valueReference="58" description="Damping ratio of mode 3 at modes.rotor_speed" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].damping_ratio" valueReference="60" description="Damping ratio of mode 3 at modes.rotor_speed" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mode[3].kind" valueReference="59" description="Motion that dominates mode 3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[3].kind" valueReference="61" description="Motion that dominates mode 3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Enumeration declaredType="ModeKind"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].frequency" valueReference="60" description="Damped natural frequency of mode 4 at modes.rotor_speed (rotating frame)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].frequency" valueReference="62" description="Damped natural frequency of mode 4 at modes.rotor_speed (rotating frame)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].damping_ratio" valueReference="61" description="Damping ratio of mode 4 at modes.rotor_speed" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].damping_ratio" valueReference="63" description="Damping ratio of mode 4 at modes.rotor_speed" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mode[4].kind" valueReference="62" description="Motion that dominates mode 4" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[4].kind" valueReference="64" description="Motion that dominates mode 4" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Enumeration declaredType="ModeKind"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].frequency" valueReference="63" description="Damped natural frequency of mode 5 at modes.rotor_speed (rotating frame)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].frequency" valueReference="65" description="Damped natural frequency of mode 5 at modes.rotor_speed (rotating frame)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].damping_ratio" valueReference="64" description="Damping ratio of mode 5 at modes.rotor_speed" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].damping_ratio" valueReference="66" description="Damping ratio of mode 5 at modes.rotor_speed" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mode[5].kind" valueReference="65" description="Motion that dominates mode 5" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[5].kind" valueReference="67" description="Motion that dominates mode 5" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Enumeration declaredType="ModeKind"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].frequency" valueReference="66" description="Damped natural frequency of mode 6 at modes.rotor_speed (rotating frame)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].frequency" valueReference="68" description="Damped natural frequency of mode 6 at modes.rotor_speed (rotating frame)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].damping_ratio" valueReference="67" description="Damping ratio of mode 6 at modes.rotor_speed" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].damping_ratio" valueReference="69" description="Damping ratio of mode 6 at modes.rotor_speed" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="mode[6].kind" valueReference="68" description="Motion that dominates mode 6" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode[6].kind" valueReference="70" description="Motion that dominates mode 6" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Enumeration declaredType="ModeKind"/>
     </ScalarVariable>
-    <ScalarVariable name="aero.enabled" valueReference="69" description="Quasi-steady hover aerodynamics (strip theory, uniform dynamic inflow) on" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="aero.enabled" valueReference="71" description="Quasi-steady hover aerodynamics (strip theory, uniform dynamic inflow) on" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="aero.air_density" valueReference="70" description="Air density rho" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="aero.air_density" valueReference="72" description="Air density rho" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg/m3" min="0" max="10" start="1.225"/>
     </ScalarVariable>
-    <ScalarVariable name="aero.lift_slope" valueReference="71" description="Lift-curve slope a of the section (thin airfoil: 2 pi)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="aero.lift_slope" valueReference="73" description="Lift-curve slope a of the section (thin airfoil: 2 pi)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/rad" min="0" max="20" start="6.283185307179586"/>
     </ScalarVariable>
-    <ScalarVariable name="aero.drag_coefficient" valueReference="72" description="Profile drag coefficient cd0" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="aero.drag_coefficient" valueReference="74" description="Profile drag coefficient cd0" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="aero.drag_coefficient_1" valueReference="73" description="Linear profile drag term cd1 (cd = cd0 + cd1 alpha + cd2 alpha^2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="aero.drag_coefficient_1" valueReference="75" description="Linear profile drag term cd1 (cd = cd0 + cd1 alpha + cd2 alpha^2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/rad" min="-10" max="10" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="aero.drag_coefficient_2" valueReference="74" description="Quadratic profile drag term cd2, 1/rad^2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="aero.drag_coefficient_2" valueReference="76" description="Quadratic profile drag term cd2, 1/rad^2" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="aero.ac_offset" valueReference="75" description="Aerodynamic centre ahead of the elastic axis (at most one chord either way)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="aero.ac_offset" valueReference="77" description="Aerodynamic centre ahead of the elastic axis (at most one chord either way)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="aero.tip_loss" valueReference="76" description="Prandtl tip-loss factor on lift and induced drag" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="aero.tip_loss" valueReference="78" description="Prandtl tip-loss factor on lift and induced drag" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="aero.inflow_time_constant" valueReference="77" description="Time constant of the first-order uniform inflow (0: quasi-steady momentum inflow)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="aero.inflow_time_constant" valueReference="79" description="Time constant of the first-order uniform inflow (0: quasi-steady momentum inflow)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" max="10" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor.blade_count" valueReference="78" description="Blades of the rotor: solidity and the thrust the momentum inflow sees (the FMU simulates one blade)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rotor.blade_count" valueReference="80" description="Blades of the rotor: solidity and the thrust the momentum inflow sees (the FMU simulates one blade)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="12" start="4"/>
     </ScalarVariable>
-    <ScalarVariable name="aero.hh_amplitude" valueReference="79" description="Higher-harmonic flap load at the tip, A (x/R)^2 cos(N psi + phase): stands for the N/rev vibratory loads" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="aero.hh_amplitude" valueReference="81" description="Higher-harmonic flap load at the tip, A (x/R)^2 cos(N psi + phase): stands for the N/rev vibratory loads" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-100000" max="100000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="aero.hh_harmonic" valueReference="80" description="Harmonic number N (per rev) of the higher-harmonic load" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="aero.hh_harmonic" valueReference="82" description="Harmonic number N (per rev) of the higher-harmonic load" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="64" start="4"/>
     </ScalarVariable>
-    <ScalarVariable name="aero.hh_phase" valueReference="81" description="Phase of the higher-harmonic load" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="aero.hh_phase" valueReference="83" description="Phase of the higher-harmonic load" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor.omega_input" valueReference="82" description="Rotor speed when rotor.speed_mode = input" causality="input" variability="continuous">
+    <ScalarVariable name="rotor.omega_input" valueReference="84" description="Rotor speed when rotor.speed_mode = input" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor.omega_dot_input" valueReference="83" description="Rotor angular acceleration when rotor.speed_mode = input" causality="input" variability="continuous">
+    <ScalarVariable name="rotor.omega_dot_input" valueReference="85" description="Rotor angular acceleration when rotor.speed_mode = input" causality="input" variability="continuous">
       <Real unit="rad/s2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="tip.force_flap" valueReference="84" description="External tip force along the blade's flap axis (up)" causality="input" variability="continuous">
+    <ScalarVariable name="tip.force_flap" valueReference="86" description="External tip force along the blade's flap axis (up)" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="tip.force_lag" valueReference="85" description="External tip force along the blade's lag axis (toward the leading edge)" causality="input" variability="continuous">
+    <ScalarVariable name="tip.force_lag" valueReference="87" description="External tip force along the blade's lag axis (toward the leading edge)" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="control.collective" valueReference="86" description="Collective pitch theta0 from the swashplate" causality="input" variability="continuous">
+    <ScalarVariable name="control.collective" valueReference="88" description="Collective pitch theta0 from the swashplate" causality="input" variability="continuous">
       <Real unit="rad" min="-0.7853981633974483" max="0.7853981633974483" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="control.cyclic_cos" valueReference="87" description="Cyclic pitch theta1c (multiplies cos psi)" causality="input" variability="continuous">
+    <ScalarVariable name="control.cyclic_cos" valueReference="89" description="Cyclic pitch theta1c (multiplies cos psi)" causality="input" variability="continuous">
       <Real unit="rad" min="-0.7853981633974483" max="0.7853981633974483" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="control.cyclic_sin" valueReference="88" description="Cyclic pitch theta1s (multiplies sin psi)" causality="input" variability="continuous">
+    <ScalarVariable name="control.cyclic_sin" valueReference="90" description="Cyclic pitch theta1s (multiplies sin psi)" causality="input" variability="continuous">
       <Real unit="rad" min="-0.7853981633974483" max="0.7853981633974483" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].load_flap" valueReference="89" description="External flap load per unit length at x/R = 0.0 (interpolated linearly between stations)" causality="input" variability="continuous">
+    <ScalarVariable name="station[1].load_flap" valueReference="91" description="External flap load per unit length at x/R = 0.0 (interpolated linearly between stations)" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].load_lag" valueReference="90" description="External lag load per unit length at x/R = 0.0" causality="input" variability="continuous">
+    <ScalarVariable name="station[1].load_lag" valueReference="92" description="External lag load per unit length at x/R = 0.0" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].load_pitch" valueReference="91" description="External pitching moment per unit length about the elastic axis at x/R = 0.0" causality="input" variability="continuous">
+    <ScalarVariable name="station[1].load_pitch" valueReference="93" description="External pitching moment per unit length about the elastic axis at x/R = 0.0" causality="input" variability="continuous">
       <Real unit="N.m/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].load_flap" valueReference="92" description="External flap load per unit length at x/R = 0.1 (interpolated linearly between stations)" causality="input" variability="continuous">
+    <ScalarVariable name="station[2].load_flap" valueReference="94" description="External flap load per unit length at x/R = 0.1 (interpolated linearly between stations)" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].load_lag" valueReference="93" description="External lag load per unit length at x/R = 0.1" causality="input" variability="continuous">
+    <ScalarVariable name="station[2].load_lag" valueReference="95" description="External lag load per unit length at x/R = 0.1" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].load_pitch" valueReference="94" description="External pitching moment per unit length about the elastic axis at x/R = 0.1" causality="input" variability="continuous">
+    <ScalarVariable name="station[2].load_pitch" valueReference="96" description="External pitching moment per unit length about the elastic axis at x/R = 0.1" causality="input" variability="continuous">
       <Real unit="N.m/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].load_flap" valueReference="95" description="External flap load per unit length at x/R = 0.2 (interpolated linearly between stations)" causality="input" variability="continuous">
+    <ScalarVariable name="station[3].load_flap" valueReference="97" description="External flap load per unit length at x/R = 0.2 (interpolated linearly between stations)" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].load_lag" valueReference="96" description="External lag load per unit length at x/R = 0.2" causality="input" variability="continuous">
+    <ScalarVariable name="station[3].load_lag" valueReference="98" description="External lag load per unit length at x/R = 0.2" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].load_pitch" valueReference="97" description="External pitching moment per unit length about the elastic axis at x/R = 0.2" causality="input" variability="continuous">
+    <ScalarVariable name="station[3].load_pitch" valueReference="99" description="External pitching moment per unit length about the elastic axis at x/R = 0.2" causality="input" variability="continuous">
       <Real unit="N.m/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].load_flap" valueReference="98" description="External flap load per unit length at x/R = 0.3 (interpolated linearly between stations)" causality="input" variability="continuous">
+    <ScalarVariable name="station[4].load_flap" valueReference="100" description="External flap load per unit length at x/R = 0.3 (interpolated linearly between stations)" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].load_lag" valueReference="99" description="External lag load per unit length at x/R = 0.3" causality="input" variability="continuous">
+    <ScalarVariable name="station[4].load_lag" valueReference="101" description="External lag load per unit length at x/R = 0.3" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].load_pitch" valueReference="100" description="External pitching moment per unit length about the elastic axis at x/R = 0.3" causality="input" variability="continuous">
+    <ScalarVariable name="station[4].load_pitch" valueReference="102" description="External pitching moment per unit length about the elastic axis at x/R = 0.3" causality="input" variability="continuous">
       <Real unit="N.m/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].load_flap" valueReference="101" description="External flap load per unit length at x/R = 0.4 (interpolated linearly between stations)" causality="input" variability="continuous">
+    <ScalarVariable name="station[5].load_flap" valueReference="103" description="External flap load per unit length at x/R = 0.4 (interpolated linearly between stations)" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].load_lag" valueReference="102" description="External lag load per unit length at x/R = 0.4" causality="input" variability="continuous">
+    <ScalarVariable name="station[5].load_lag" valueReference="104" description="External lag load per unit length at x/R = 0.4" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].load_pitch" valueReference="103" description="External pitching moment per unit length about the elastic axis at x/R = 0.4" causality="input" variability="continuous">
+    <ScalarVariable name="station[5].load_pitch" valueReference="105" description="External pitching moment per unit length about the elastic axis at x/R = 0.4" causality="input" variability="continuous">
       <Real unit="N.m/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].load_flap" valueReference="104" description="External flap load per unit length at x/R = 0.5 (interpolated linearly between stations)" causality="input" variability="continuous">
+    <ScalarVariable name="station[6].load_flap" valueReference="106" description="External flap load per unit length at x/R = 0.5 (interpolated linearly between stations)" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].load_lag" valueReference="105" description="External lag load per unit length at x/R = 0.5" causality="input" variability="continuous">
+    <ScalarVariable name="station[6].load_lag" valueReference="107" description="External lag load per unit length at x/R = 0.5" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].load_pitch" valueReference="106" description="External pitching moment per unit length about the elastic axis at x/R = 0.5" causality="input" variability="continuous">
+    <ScalarVariable name="station[6].load_pitch" valueReference="108" description="External pitching moment per unit length about the elastic axis at x/R = 0.5" causality="input" variability="continuous">
       <Real unit="N.m/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].load_flap" valueReference="107" description="External flap load per unit length at x/R = 0.6 (interpolated linearly between stations)" causality="input" variability="continuous">
+    <ScalarVariable name="station[7].load_flap" valueReference="109" description="External flap load per unit length at x/R = 0.6 (interpolated linearly between stations)" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].load_lag" valueReference="108" description="External lag load per unit length at x/R = 0.6" causality="input" variability="continuous">
+    <ScalarVariable name="station[7].load_lag" valueReference="110" description="External lag load per unit length at x/R = 0.6" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].load_pitch" valueReference="109" description="External pitching moment per unit length about the elastic axis at x/R = 0.6" causality="input" variability="continuous">
+    <ScalarVariable name="station[7].load_pitch" valueReference="111" description="External pitching moment per unit length about the elastic axis at x/R = 0.6" causality="input" variability="continuous">
       <Real unit="N.m/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].load_flap" valueReference="110" description="External flap load per unit length at x/R = 0.7 (interpolated linearly between stations)" causality="input" variability="continuous">
+    <ScalarVariable name="station[8].load_flap" valueReference="112" description="External flap load per unit length at x/R = 0.7 (interpolated linearly between stations)" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].load_lag" valueReference="111" description="External lag load per unit length at x/R = 0.7" causality="input" variability="continuous">
+    <ScalarVariable name="station[8].load_lag" valueReference="113" description="External lag load per unit length at x/R = 0.7" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].load_pitch" valueReference="112" description="External pitching moment per unit length about the elastic axis at x/R = 0.7" causality="input" variability="continuous">
+    <ScalarVariable name="station[8].load_pitch" valueReference="114" description="External pitching moment per unit length about the elastic axis at x/R = 0.7" causality="input" variability="continuous">
       <Real unit="N.m/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].load_flap" valueReference="113" description="External flap load per unit length at x/R = 0.8 (interpolated linearly between stations)" causality="input" variability="continuous">
+    <ScalarVariable name="station[9].load_flap" valueReference="115" description="External flap load per unit length at x/R = 0.8 (interpolated linearly between stations)" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].load_lag" valueReference="114" description="External lag load per unit length at x/R = 0.8" causality="input" variability="continuous">
+    <ScalarVariable name="station[9].load_lag" valueReference="116" description="External lag load per unit length at x/R = 0.8" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].load_pitch" valueReference="115" description="External pitching moment per unit length about the elastic axis at x/R = 0.8" causality="input" variability="continuous">
+    <ScalarVariable name="station[9].load_pitch" valueReference="117" description="External pitching moment per unit length about the elastic axis at x/R = 0.8" causality="input" variability="continuous">
       <Real unit="N.m/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].load_flap" valueReference="116" description="External flap load per unit length at x/R = 0.9 (interpolated linearly between stations)" causality="input" variability="continuous">
+    <ScalarVariable name="station[10].load_flap" valueReference="118" description="External flap load per unit length at x/R = 0.9 (interpolated linearly between stations)" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].load_lag" valueReference="117" description="External lag load per unit length at x/R = 0.9" causality="input" variability="continuous">
+    <ScalarVariable name="station[10].load_lag" valueReference="119" description="External lag load per unit length at x/R = 0.9" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].load_pitch" valueReference="118" description="External pitching moment per unit length about the elastic axis at x/R = 0.9" causality="input" variability="continuous">
+    <ScalarVariable name="station[10].load_pitch" valueReference="120" description="External pitching moment per unit length about the elastic axis at x/R = 0.9" causality="input" variability="continuous">
       <Real unit="N.m/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].load_flap" valueReference="119" description="External flap load per unit length at x/R = 1.0 (interpolated linearly between stations)" causality="input" variability="continuous">
+    <ScalarVariable name="station[11].load_flap" valueReference="121" description="External flap load per unit length at x/R = 1.0 (interpolated linearly between stations)" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].load_lag" valueReference="120" description="External lag load per unit length at x/R = 1.0" causality="input" variability="continuous">
+    <ScalarVariable name="station[11].load_lag" valueReference="122" description="External lag load per unit length at x/R = 1.0" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].load_pitch" valueReference="121" description="External pitching moment per unit length about the elastic axis at x/R = 1.0" causality="input" variability="continuous">
+    <ScalarVariable name="station[11].load_pitch" valueReference="123" description="External pitching moment per unit length about the elastic axis at x/R = 1.0" causality="input" variability="continuous">
       <Real unit="N.m/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="swashplate.position_input" valueReference="122" description="External swashplate's height at the pitch link, hub Z (device.swashplate = external; unused otherwise); held over the step with swashplate.velocity_input and the acceleration their change implies" causality="input" variability="continuous">
+    <ScalarVariable name="swashplate.position_input" valueReference="124" description="External swashplate's height at the pitch link, hub Z (device.swashplate = external; unused otherwise); held over the step with swashplate.velocity_input and the acceleration their change implies" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="swashplate.velocity_input" valueReference="123" description="Rate of swashplate.position_input (device.swashplate = external)" causality="input" variability="continuous">
+    <ScalarVariable name="swashplate.velocity_input" valueReference="125" description="Rate of swashplate.position_input (device.swashplate = external)" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor.omega" valueReference="124" description="Rotor speed Omega" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rotor.omega" valueReference="126" description="Rotor speed Omega" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor.azimuth" valueReference="125" description="Rotor azimuth psi (not wrapped)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rotor.azimuth" valueReference="127" description="Rotor azimuth psi (not wrapped)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="tip.axial" valueReference="126" description="Elastic axial displacement u of the tip" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip.axial" valueReference="128" description="Elastic axial displacement u of the tip" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tip.lag" valueReference="127" description="Lag deflection v of the tip" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip.lag" valueReference="129" description="Lag deflection v of the tip" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tip.flap" valueReference="128" description="Flap deflection w of the tip" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip.flap" valueReference="130" description="Flap deflection w of the tip" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tip.twist" valueReference="129" description="Elastic twist phi of the tip" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip.twist" valueReference="131" description="Elastic twist phi of the tip" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="root.tension" valueReference="130" description="Tension at the root, from equilibrium of the whole blade" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root.tension" valueReference="132" description="Tension at the root, from equilibrium of the whole blade" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="root.lag_shear" valueReference="131" description="Lag shear force at the root" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root.lag_shear" valueReference="133" description="Lag shear force at the root" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="root.flap_shear" valueReference="132" description="Flap shear force at the root" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root.flap_shear" valueReference="134" description="Flap shear force at the root" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="root.torque" valueReference="133" description="Torque about the elastic axis at the root" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root.torque" valueReference="135" description="Torque about the elastic axis at the root" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="root.flap_moment" valueReference="134" description="Flap bending moment at the root" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root.flap_moment" valueReference="136" description="Flap bending moment at the root" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="root.lag_moment" valueReference="135" description="Lag bending moment at the root" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root.lag_moment" valueReference="137" description="Lag bending moment at the root" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="hub.force_x" valueReference="136" description="Force of the blade on the hub, hub X (aft)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hub.force_x" valueReference="138" description="Force of the blade on the hub, hub X (aft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="hub.force_y" valueReference="137" description="Force of the blade on the hub, hub Y (starboard)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hub.force_y" valueReference="139" description="Force of the blade on the hub, hub Y (starboard)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="hub.force_z" valueReference="138" description="Force of the blade on the hub, hub Z (up)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hub.force_z" valueReference="140" description="Force of the blade on the hub, hub Z (up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="hub.moment_x" valueReference="139" description="Moment of the blade on the hub about its centre, hub X" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hub.moment_x" valueReference="141" description="Moment of the blade on the hub about its centre, hub X" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="hub.moment_y" valueReference="140" description="Moment of the blade on the hub about its centre, hub Y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hub.moment_y" valueReference="142" description="Moment of the blade on the hub about its centre, hub Y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="hub.moment_z" valueReference="141" description="Moment of the blade on the hub about its centre, hub Z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hub.moment_z" valueReference="143" description="Moment of the blade on the hub about its centre, hub Z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="hinge.flap" valueReference="142" description="Flap hinge angle beta, positive up (articulated hub; 0 hingeless)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hinge.flap" valueReference="144" description="Flap hinge angle beta, positive up (articulated hub; 0 hingeless)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="hinge.lag" valueReference="143" description="Lag hinge angle zeta of seed Table 1 (articulated hub; 0 hingeless)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hinge.lag" valueReference="145" description="Lag hinge angle zeta of seed Table 1 (articulated hub; 0 hingeless)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="hinge.flap_rate" valueReference="144" description="Flap hinge rate" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hinge.flap_rate" valueReference="146" description="Flap hinge rate" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="hinge.lag_rate" valueReference="145" description="Lag hinge rate" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hinge.lag_rate" valueReference="147" description="Lag hinge rate" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="hinge.flap_moment" valueReference="146" description="Moment of the flap hinge's spring and damper on the blade's flapping" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hinge.flap_moment" valueReference="148" description="Moment of the flap hinge's spring and damper on the blade's flapping" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="hinge.lag_moment" valueReference="147" description="Moment of the lag hinge's spring and lag damper" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hinge.lag_moment" valueReference="149" description="Moment of the lag hinge's spring and lag damper" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="root.pitch" valueReference="148" description="Root pitch theta: the controls, plus the pitch link's pitch-flap and pitch-lag couplings (articulated hub)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root.pitch" valueReference="150" description="Root pitch theta: the controls, plus the pitch link's pitch-flap and pitch-lag couplings (articulated hub)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="pitch_horn.displacement" valueReference="149" description="Height of the pitch horn's tip (the link's or the device's attachment, w_bl) above its place at zero hinge angles and pitch, hub Z (articulated hub with a pitch horn; 0 otherwise)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pitch_horn.displacement" valueReference="151" description="Height of the pitch horn's tip (the link's or the device's attachment, w_bl) above its place at zero hinge angles and pitch, hub Z (articulated hub with a pitch horn; 0 otherwise)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="pitch_horn.velocity" valueReference="150" description="Rate of pitch_horn.displacement" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pitch_horn.velocity" valueReference="152" description="Rate of pitch_horn.displacement" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="pitch_link.force" valueReference="151" description="Force of the pitch link on the swashplate, positive up (hub +Z): the rigid link's, or the device's through k1, c1 and the actuating mass's friction (device.pitch_link = device; with device.swashplate = external the force for the swashplate's model); articulated hub with a pitch horn, 0 otherwise" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pitch_link.force" valueReference="153" description="Force of the pitch link on the swashplate, positive up (hub +Z): the rigid link's, or the device's through k1, c1 and the actuating mass's friction (device.pitch_link = device; with device.swashplate = external the force for the swashplate's model); articulated hub with a pitch horn, 0 otherwise" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator.position" valueReference="152" description="Actuating mass position x_a, hub Z (device.pitch_link = device; 0 otherwise)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="actuator.position" valueReference="154" description="Actuating mass position x_a, hub Z (device.pitch_link = device; 0 otherwise)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator.velocity" valueReference="153" description="Actuating mass velocity dx_a/dt" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="actuator.velocity" valueReference="155" description="Actuating mass velocity dx_a/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="swashplate.position" valueReference="154" description="Controlled mass (swashplate) position x_c, hub Z (device.pitch_link = device; 0 otherwise)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="swashplate.position" valueReference="156" description="Controlled mass (swashplate) position x_c, hub Z (device.pitch_link = device; 0 otherwise)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="swashplate.velocity" valueReference="155" description="Controlled mass (swashplate) velocity dx_c/dt" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="swashplate.velocity" valueReference="157" description="Controlled mass (swashplate) velocity dx_c/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="device.friction_force" valueReference="156" description="Friction force F_f on the controlled mass (seed Eq. 14)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="device.friction_force" valueReference="158" description="Friction force F_f on the controlled mass (seed Eq. 14)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="device.switch_indicator" valueReference="157" description="State-switch indicator C = x_c' (x_a' - x_c') (seed Eq. 15)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="device.switch_indicator" valueReference="159" description="State-switch indicator C = x_c' (x_a' - x_c') (seed Eq. 15)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m2/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="device.force_on_blade" valueReference="158" description="Force of the device's springs and dampers on the pitch horn's tip, positive up (hub +Z)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="device.force_on_blade" valueReference="160" description="Force of the device's springs and dampers on the pitch horn's tip, positive up (hub +Z)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="device.dissipated_energy" valueReference="159" description="Energy dissipated by friction and the viscous dampers since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="device.dissipated_energy" valueReference="161" description="Energy dissipated by friction and the viscous dampers since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="device.friction_dissipated_energy" valueReference="160" description="Energy dissipated by friction since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="device.friction_dissipated_energy" valueReference="162" description="Energy dissipated by friction since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="device.work_on_blade" valueReference="161" description="Work done on the blade by the device since the start (minus the pitch horn's work on the device)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="device.work_on_blade" valueReference="163" description="Work done on the blade by the device since the start (minus the pitch horn's work on the device)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="device.stored_energy" valueReference="162" description="Kinetic energy of the device's masses plus the energy of its springs (with device.swashplate = external: the actuating mass, k1 and k2)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="device.stored_energy" valueReference="164" description="Kinetic energy of the device's masses plus the energy of its springs (with device.swashplate = external: the actuating mass, k1 and k2)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="device.swashplate_work" valueReference="163" description="Work done on the device by the external swashplate since the start (device.swashplate = external; 0 otherwise): it and minus device.work_on_blade go into device.stored_energy and device.dissipated_energy" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="device.swashplate_work" valueReference="165" description="Work done on the device by the external swashplate since the start (device.swashplate = external; 0 otherwise): it and minus device.work_on_blade go into device.stored_energy and device.dissipated_energy" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.kinetic" valueReference="164" description="Kinetic energy of the blade's absolute motion" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.kinetic" valueReference="166" description="Kinetic energy of the blade's absolute motion" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.strain" valueReference="165" description="Strain energy of the blade" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.strain" valueReference="167" description="Strain energy of the blade" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.rotating_frame" valueReference="166" description="Energy in the rotating frame T2 - T0 + U (conserved at constant speed without damping or loads)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.rotating_frame" valueReference="168" description="Energy in the rotating frame T2 - T0 + U (conserved at constant speed without damping or loads)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="aero.thrust" valueReference="167" description="Thrust of the whole rotor (rotor.blade_count identical blades)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="aero.thrust" valueReference="169" description="Thrust of the whole rotor (rotor.blade_count identical blades)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="aero.torque" valueReference="168" description="Aerodynamic torque of the whole rotor" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="aero.torque" valueReference="170" description="Aerodynamic torque of the whole rotor" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="aero.power" valueReference="169" description="Aerodynamic power of the whole rotor" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="aero.power" valueReference="171" description="Aerodynamic power of the whole rotor" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="aero.CT" valueReference="170" description="Thrust coefficient T / (rho pi R^2 (Omega R)^2)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="aero.CT" valueReference="172" description="Thrust coefficient T / (rho pi R^2 (Omega R)^2)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="aero.CQ" valueReference="171" description="Torque coefficient Q / (rho pi R^2 (Omega R)^2 R)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="aero.CQ" valueReference="173" description="Torque coefficient Q / (rho pi R^2 (Omega R)^2 R)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="aero.inflow_ratio" valueReference="172" description="Uniform inflow ratio lambda" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="aero.inflow_ratio" valueReference="174" description="Uniform inflow ratio lambda" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="device.engaged" valueReference="173" description="Whether the device's friction contact is engaged (device.pitch_link = device)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="solver.steps" valueReference="175" description="Internal steps of the blade's integrator accepted since the initialization (or the last fmi2SetFMUstate)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.rejected_steps" valueReference="176" description="Internal steps rejected by the step-size control (error estimate above solver.tolerance, or Newton failing) since the initialization (or the last fmi2SetFMUstate)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.newton_iterations" valueReference="177" description="Newton iterations of the blade's integrator since the initialization (or the last fmi2SetFMUstate)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="device.engaged" valueReference="178" description="Whether the device's friction contact is engaged (device.pitch_link = device)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].flap" valueReference="174" description="Flap deflection w at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].flap" valueReference="179" description="Flap deflection w at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].lag" valueReference="175" description="Lag deflection v at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].lag" valueReference="180" description="Lag deflection v at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].twist" valueReference="176" description="Elastic twist phi at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].twist" valueReference="181" description="Elastic twist phi at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].flap_moment" valueReference="177" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].flap_moment" valueReference="182" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].lag_moment" valueReference="178" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].lag_moment" valueReference="183" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].flap_shear" valueReference="179" description="Flap shear force at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].flap_shear" valueReference="184" description="Flap shear force at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].lag_shear" valueReference="180" description="Lag shear force at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].lag_shear" valueReference="185" description="Lag shear force at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].torque" valueReference="181" description="Torque about the elastic axis at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].torque" valueReference="186" description="Torque about the elastic axis at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].tension" valueReference="182" description="Tension at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].tension" valueReference="187" description="Tension at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].flap_moment_nd" valueReference="183" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].flap_moment_nd" valueReference="188" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].flap_shear_nd" valueReference="184" description="Flap shear / (m Omega^2 R) at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].flap_shear_nd" valueReference="189" description="Flap shear / (m Omega^2 R) at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].lag_moment_nd" valueReference="185" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].lag_moment_nd" valueReference="190" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].lag_shear_nd" valueReference="186" description="Lag shear / (m Omega^2 R) at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].lag_shear_nd" valueReference="191" description="Lag shear / (m Omega^2 R) at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].aero_lift" valueReference="187" description="Aerodynamic lift per unit length (up) at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].aero_lift" valueReference="192" description="Aerodynamic lift per unit length (up) at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].aero_drag" valueReference="188" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].aero_drag" valueReference="193" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[1].aero_moment" valueReference="189" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[1].aero_moment" valueReference="194" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 0.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].flap" valueReference="190" description="Flap deflection w at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].flap" valueReference="195" description="Flap deflection w at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].lag" valueReference="191" description="Lag deflection v at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].lag" valueReference="196" description="Lag deflection v at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].twist" valueReference="192" description="Elastic twist phi at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].twist" valueReference="197" description="Elastic twist phi at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].flap_moment" valueReference="193" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].flap_moment" valueReference="198" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].lag_moment" valueReference="194" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].lag_moment" valueReference="199" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].flap_shear" valueReference="195" description="Flap shear force at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].flap_shear" valueReference="200" description="Flap shear force at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].lag_shear" valueReference="196" description="Lag shear force at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].lag_shear" valueReference="201" description="Lag shear force at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].torque" valueReference="197" description="Torque about the elastic axis at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].torque" valueReference="202" description="Torque about the elastic axis at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].tension" valueReference="198" description="Tension at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].tension" valueReference="203" description="Tension at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].flap_moment_nd" valueReference="199" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].flap_moment_nd" valueReference="204" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].flap_shear_nd" valueReference="200" description="Flap shear / (m Omega^2 R) at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].flap_shear_nd" valueReference="205" description="Flap shear / (m Omega^2 R) at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].lag_moment_nd" valueReference="201" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].lag_moment_nd" valueReference="206" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].lag_shear_nd" valueReference="202" description="Lag shear / (m Omega^2 R) at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].lag_shear_nd" valueReference="207" description="Lag shear / (m Omega^2 R) at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].aero_lift" valueReference="203" description="Aerodynamic lift per unit length (up) at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].aero_lift" valueReference="208" description="Aerodynamic lift per unit length (up) at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].aero_drag" valueReference="204" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].aero_drag" valueReference="209" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[2].aero_moment" valueReference="205" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[2].aero_moment" valueReference="210" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 0.1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].flap" valueReference="206" description="Flap deflection w at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].flap" valueReference="211" description="Flap deflection w at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].lag" valueReference="207" description="Lag deflection v at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].lag" valueReference="212" description="Lag deflection v at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].twist" valueReference="208" description="Elastic twist phi at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].twist" valueReference="213" description="Elastic twist phi at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].flap_moment" valueReference="209" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].flap_moment" valueReference="214" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].lag_moment" valueReference="210" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].lag_moment" valueReference="215" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].flap_shear" valueReference="211" description="Flap shear force at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].flap_shear" valueReference="216" description="Flap shear force at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].lag_shear" valueReference="212" description="Lag shear force at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].lag_shear" valueReference="217" description="Lag shear force at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].torque" valueReference="213" description="Torque about the elastic axis at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].torque" valueReference="218" description="Torque about the elastic axis at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].tension" valueReference="214" description="Tension at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].tension" valueReference="219" description="Tension at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].flap_moment_nd" valueReference="215" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].flap_moment_nd" valueReference="220" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].flap_shear_nd" valueReference="216" description="Flap shear / (m Omega^2 R) at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].flap_shear_nd" valueReference="221" description="Flap shear / (m Omega^2 R) at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].lag_moment_nd" valueReference="217" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].lag_moment_nd" valueReference="222" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].lag_shear_nd" valueReference="218" description="Lag shear / (m Omega^2 R) at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].lag_shear_nd" valueReference="223" description="Lag shear / (m Omega^2 R) at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].aero_lift" valueReference="219" description="Aerodynamic lift per unit length (up) at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].aero_lift" valueReference="224" description="Aerodynamic lift per unit length (up) at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].aero_drag" valueReference="220" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].aero_drag" valueReference="225" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[3].aero_moment" valueReference="221" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[3].aero_moment" valueReference="226" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 0.2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].flap" valueReference="222" description="Flap deflection w at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].flap" valueReference="227" description="Flap deflection w at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].lag" valueReference="223" description="Lag deflection v at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].lag" valueReference="228" description="Lag deflection v at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].twist" valueReference="224" description="Elastic twist phi at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].twist" valueReference="229" description="Elastic twist phi at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].flap_moment" valueReference="225" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].flap_moment" valueReference="230" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].lag_moment" valueReference="226" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].lag_moment" valueReference="231" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].flap_shear" valueReference="227" description="Flap shear force at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].flap_shear" valueReference="232" description="Flap shear force at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].lag_shear" valueReference="228" description="Lag shear force at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].lag_shear" valueReference="233" description="Lag shear force at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].torque" valueReference="229" description="Torque about the elastic axis at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].torque" valueReference="234" description="Torque about the elastic axis at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].tension" valueReference="230" description="Tension at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].tension" valueReference="235" description="Tension at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].flap_moment_nd" valueReference="231" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].flap_moment_nd" valueReference="236" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].flap_shear_nd" valueReference="232" description="Flap shear / (m Omega^2 R) at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].flap_shear_nd" valueReference="237" description="Flap shear / (m Omega^2 R) at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].lag_moment_nd" valueReference="233" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].lag_moment_nd" valueReference="238" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].lag_shear_nd" valueReference="234" description="Lag shear / (m Omega^2 R) at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].lag_shear_nd" valueReference="239" description="Lag shear / (m Omega^2 R) at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].aero_lift" valueReference="235" description="Aerodynamic lift per unit length (up) at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].aero_lift" valueReference="240" description="Aerodynamic lift per unit length (up) at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].aero_drag" valueReference="236" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].aero_drag" valueReference="241" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[4].aero_moment" valueReference="237" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[4].aero_moment" valueReference="242" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 0.3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].flap" valueReference="238" description="Flap deflection w at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].flap" valueReference="243" description="Flap deflection w at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].lag" valueReference="239" description="Lag deflection v at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].lag" valueReference="244" description="Lag deflection v at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].twist" valueReference="240" description="Elastic twist phi at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].twist" valueReference="245" description="Elastic twist phi at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].flap_moment" valueReference="241" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].flap_moment" valueReference="246" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].lag_moment" valueReference="242" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].lag_moment" valueReference="247" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].flap_shear" valueReference="243" description="Flap shear force at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].flap_shear" valueReference="248" description="Flap shear force at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].lag_shear" valueReference="244" description="Lag shear force at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].lag_shear" valueReference="249" description="Lag shear force at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].torque" valueReference="245" description="Torque about the elastic axis at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].torque" valueReference="250" description="Torque about the elastic axis at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].tension" valueReference="246" description="Tension at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].tension" valueReference="251" description="Tension at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].flap_moment_nd" valueReference="247" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].flap_moment_nd" valueReference="252" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].flap_shear_nd" valueReference="248" description="Flap shear / (m Omega^2 R) at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].flap_shear_nd" valueReference="253" description="Flap shear / (m Omega^2 R) at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].lag_moment_nd" valueReference="249" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].lag_moment_nd" valueReference="254" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].lag_shear_nd" valueReference="250" description="Lag shear / (m Omega^2 R) at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].lag_shear_nd" valueReference="255" description="Lag shear / (m Omega^2 R) at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].aero_lift" valueReference="251" description="Aerodynamic lift per unit length (up) at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].aero_lift" valueReference="256" description="Aerodynamic lift per unit length (up) at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].aero_drag" valueReference="252" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].aero_drag" valueReference="257" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[5].aero_moment" valueReference="253" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[5].aero_moment" valueReference="258" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 0.4" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].flap" valueReference="254" description="Flap deflection w at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].flap" valueReference="259" description="Flap deflection w at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].lag" valueReference="255" description="Lag deflection v at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].lag" valueReference="260" description="Lag deflection v at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].twist" valueReference="256" description="Elastic twist phi at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].twist" valueReference="261" description="Elastic twist phi at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].flap_moment" valueReference="257" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].flap_moment" valueReference="262" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].lag_moment" valueReference="258" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].lag_moment" valueReference="263" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].flap_shear" valueReference="259" description="Flap shear force at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].flap_shear" valueReference="264" description="Flap shear force at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].lag_shear" valueReference="260" description="Lag shear force at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].lag_shear" valueReference="265" description="Lag shear force at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].torque" valueReference="261" description="Torque about the elastic axis at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].torque" valueReference="266" description="Torque about the elastic axis at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].tension" valueReference="262" description="Tension at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].tension" valueReference="267" description="Tension at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].flap_moment_nd" valueReference="263" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].flap_moment_nd" valueReference="268" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].flap_shear_nd" valueReference="264" description="Flap shear / (m Omega^2 R) at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].flap_shear_nd" valueReference="269" description="Flap shear / (m Omega^2 R) at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].lag_moment_nd" valueReference="265" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].lag_moment_nd" valueReference="270" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].lag_shear_nd" valueReference="266" description="Lag shear / (m Omega^2 R) at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].lag_shear_nd" valueReference="271" description="Lag shear / (m Omega^2 R) at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].aero_lift" valueReference="267" description="Aerodynamic lift per unit length (up) at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].aero_lift" valueReference="272" description="Aerodynamic lift per unit length (up) at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].aero_drag" valueReference="268" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].aero_drag" valueReference="273" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[6].aero_moment" valueReference="269" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[6].aero_moment" valueReference="274" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 0.5" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].flap" valueReference="270" description="Flap deflection w at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].flap" valueReference="275" description="Flap deflection w at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].lag" valueReference="271" description="Lag deflection v at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].lag" valueReference="276" description="Lag deflection v at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].twist" valueReference="272" description="Elastic twist phi at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].twist" valueReference="277" description="Elastic twist phi at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].flap_moment" valueReference="273" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].flap_moment" valueReference="278" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].lag_moment" valueReference="274" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].lag_moment" valueReference="279" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].flap_shear" valueReference="275" description="Flap shear force at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].flap_shear" valueReference="280" description="Flap shear force at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].lag_shear" valueReference="276" description="Lag shear force at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].lag_shear" valueReference="281" description="Lag shear force at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].torque" valueReference="277" description="Torque about the elastic axis at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].torque" valueReference="282" description="Torque about the elastic axis at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].tension" valueReference="278" description="Tension at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].tension" valueReference="283" description="Tension at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].flap_moment_nd" valueReference="279" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].flap_moment_nd" valueReference="284" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].flap_shear_nd" valueReference="280" description="Flap shear / (m Omega^2 R) at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].flap_shear_nd" valueReference="285" description="Flap shear / (m Omega^2 R) at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].lag_moment_nd" valueReference="281" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].lag_moment_nd" valueReference="286" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].lag_shear_nd" valueReference="282" description="Lag shear / (m Omega^2 R) at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].lag_shear_nd" valueReference="287" description="Lag shear / (m Omega^2 R) at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].aero_lift" valueReference="283" description="Aerodynamic lift per unit length (up) at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].aero_lift" valueReference="288" description="Aerodynamic lift per unit length (up) at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].aero_drag" valueReference="284" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].aero_drag" valueReference="289" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[7].aero_moment" valueReference="285" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[7].aero_moment" valueReference="290" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 0.6" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].flap" valueReference="286" description="Flap deflection w at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].flap" valueReference="291" description="Flap deflection w at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].lag" valueReference="287" description="Lag deflection v at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].lag" valueReference="292" description="Lag deflection v at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].twist" valueReference="288" description="Elastic twist phi at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].twist" valueReference="293" description="Elastic twist phi at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].flap_moment" valueReference="289" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].flap_moment" valueReference="294" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].lag_moment" valueReference="290" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].lag_moment" valueReference="295" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].flap_shear" valueReference="291" description="Flap shear force at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].flap_shear" valueReference="296" description="Flap shear force at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].lag_shear" valueReference="292" description="Lag shear force at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].lag_shear" valueReference="297" description="Lag shear force at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].torque" valueReference="293" description="Torque about the elastic axis at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].torque" valueReference="298" description="Torque about the elastic axis at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].tension" valueReference="294" description="Tension at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].tension" valueReference="299" description="Tension at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].flap_moment_nd" valueReference="295" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].flap_moment_nd" valueReference="300" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].flap_shear_nd" valueReference="296" description="Flap shear / (m Omega^2 R) at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].flap_shear_nd" valueReference="301" description="Flap shear / (m Omega^2 R) at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].lag_moment_nd" valueReference="297" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].lag_moment_nd" valueReference="302" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].lag_shear_nd" valueReference="298" description="Lag shear / (m Omega^2 R) at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].lag_shear_nd" valueReference="303" description="Lag shear / (m Omega^2 R) at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].aero_lift" valueReference="299" description="Aerodynamic lift per unit length (up) at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].aero_lift" valueReference="304" description="Aerodynamic lift per unit length (up) at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].aero_drag" valueReference="300" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].aero_drag" valueReference="305" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[8].aero_moment" valueReference="301" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[8].aero_moment" valueReference="306" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 0.7" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].flap" valueReference="302" description="Flap deflection w at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].flap" valueReference="307" description="Flap deflection w at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].lag" valueReference="303" description="Lag deflection v at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].lag" valueReference="308" description="Lag deflection v at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].twist" valueReference="304" description="Elastic twist phi at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].twist" valueReference="309" description="Elastic twist phi at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].flap_moment" valueReference="305" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].flap_moment" valueReference="310" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].lag_moment" valueReference="306" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].lag_moment" valueReference="311" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].flap_shear" valueReference="307" description="Flap shear force at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].flap_shear" valueReference="312" description="Flap shear force at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].lag_shear" valueReference="308" description="Lag shear force at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].lag_shear" valueReference="313" description="Lag shear force at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].torque" valueReference="309" description="Torque about the elastic axis at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].torque" valueReference="314" description="Torque about the elastic axis at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].tension" valueReference="310" description="Tension at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].tension" valueReference="315" description="Tension at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].flap_moment_nd" valueReference="311" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].flap_moment_nd" valueReference="316" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].flap_shear_nd" valueReference="312" description="Flap shear / (m Omega^2 R) at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].flap_shear_nd" valueReference="317" description="Flap shear / (m Omega^2 R) at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].lag_moment_nd" valueReference="313" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].lag_moment_nd" valueReference="318" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].lag_shear_nd" valueReference="314" description="Lag shear / (m Omega^2 R) at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].lag_shear_nd" valueReference="319" description="Lag shear / (m Omega^2 R) at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].aero_lift" valueReference="315" description="Aerodynamic lift per unit length (up) at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].aero_lift" valueReference="320" description="Aerodynamic lift per unit length (up) at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].aero_drag" valueReference="316" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].aero_drag" valueReference="321" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[9].aero_moment" valueReference="317" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[9].aero_moment" valueReference="322" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 0.8" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].flap" valueReference="318" description="Flap deflection w at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].flap" valueReference="323" description="Flap deflection w at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].lag" valueReference="319" description="Lag deflection v at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].lag" valueReference="324" description="Lag deflection v at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].twist" valueReference="320" description="Elastic twist phi at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].twist" valueReference="325" description="Elastic twist phi at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].flap_moment" valueReference="321" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].flap_moment" valueReference="326" description="Flap bending moment, from equilibrium of the part outboard at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].lag_moment" valueReference="322" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].lag_moment" valueReference="327" description="Lag bending moment, from equilibrium of the part outboard at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].flap_shear" valueReference="323" description="Flap shear force at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].flap_shear" valueReference="328" description="Flap shear force at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].lag_shear" valueReference="324" description="Lag shear force at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].lag_shear" valueReference="329" description="Lag shear force at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].torque" valueReference="325" description="Torque about the elastic axis at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].torque" valueReference="330" description="Torque about the elastic axis at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].tension" valueReference="326" description="Tension at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].tension" valueReference="331" description="Tension at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].flap_moment_nd" valueReference="327" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].flap_moment_nd" valueReference="332" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].flap_shear_nd" valueReference="328" description="Flap shear / (m Omega^2 R) at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].flap_shear_nd" valueReference="333" description="Flap shear / (m Omega^2 R) at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].lag_moment_nd" valueReference="329" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].lag_moment_nd" valueReference="334" description="Lag bending moment / (m Omega^2 R^2) at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].lag_shear_nd" valueReference="330" description="Lag shear / (m Omega^2 R) at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].lag_shear_nd" valueReference="335" description="Lag shear / (m Omega^2 R) at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].aero_lift" valueReference="331" description="Aerodynamic lift per unit length (up) at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].aero_lift" valueReference="336" description="Aerodynamic lift per unit length (up) at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].aero_drag" valueReference="332" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].aero_drag" valueReference="337" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[10].aero_moment" valueReference="333" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[10].aero_moment" valueReference="338" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 0.9" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].flap" valueReference="334" description="Flap deflection w at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].flap" valueReference="339" description="Flap deflection w at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].lag" valueReference="335" description="Lag deflection v at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].lag" valueReference="340" description="Lag deflection v at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].twist" valueReference="336" description="Elastic twist phi at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].twist" valueReference="341" description="Elastic twist phi at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].flap_moment" valueReference="337" description="Flap bending moment, from equilibrium of the part outboard at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].flap_moment" valueReference="342" description="Flap bending moment, from equilibrium of the part outboard at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].lag_moment" valueReference="338" description="Lag bending moment, from equilibrium of the part outboard at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].lag_moment" valueReference="343" description="Lag bending moment, from equilibrium of the part outboard at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].flap_shear" valueReference="339" description="Flap shear force at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].flap_shear" valueReference="344" description="Flap shear force at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].lag_shear" valueReference="340" description="Lag shear force at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].lag_shear" valueReference="345" description="Lag shear force at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].torque" valueReference="341" description="Torque about the elastic axis at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].torque" valueReference="346" description="Torque about the elastic axis at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].tension" valueReference="342" description="Tension at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].tension" valueReference="347" description="Tension at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].flap_moment_nd" valueReference="343" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].flap_moment_nd" valueReference="348" description="Flap bending moment / (m Omega^2 R^2), as in the seed's Figs. 3-4 at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].flap_shear_nd" valueReference="344" description="Flap shear / (m Omega^2 R) at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].flap_shear_nd" valueReference="349" description="Flap shear / (m Omega^2 R) at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].lag_moment_nd" valueReference="345" description="Lag bending moment / (m Omega^2 R^2) at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].lag_moment_nd" valueReference="350" description="Lag bending moment / (m Omega^2 R^2) at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].lag_shear_nd" valueReference="346" description="Lag shear / (m Omega^2 R) at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].lag_shear_nd" valueReference="351" description="Lag shear / (m Omega^2 R) at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].aero_lift" valueReference="347" description="Aerodynamic lift per unit length (up) at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].aero_lift" valueReference="352" description="Aerodynamic lift per unit length (up) at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].aero_drag" valueReference="348" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].aero_drag" valueReference="353" description="Aerodynamic in-plane force per unit length, profile plus induced drag (aft) at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="station[11].aero_moment" valueReference="349" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="station[11].aero_moment" valueReference="354" description="Aerodynamic pitching moment per unit length about the elastic axis (nose up) at x/R = 1.0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="125" dependencies="" dependenciesKind=""/>
-      <Unknown index="126" dependencies="" dependenciesKind=""/>
       <Unknown index="127" dependencies="" dependenciesKind=""/>
       <Unknown index="128" dependencies="" dependenciesKind=""/>
       <Unknown index="129" dependencies="" dependenciesKind=""/>
@@ -1421,10 +1434,13 @@
       <Unknown index="348" dependencies="" dependenciesKind=""/>
       <Unknown index="349" dependencies="" dependenciesKind=""/>
       <Unknown index="350" dependencies="" dependenciesKind=""/>
+      <Unknown index="351" dependencies="" dependenciesKind=""/>
+      <Unknown index="352" dependencies="" dependenciesKind=""/>
+      <Unknown index="353" dependencies="" dependenciesKind=""/>
+      <Unknown index="354" dependencies="" dependenciesKind=""/>
+      <Unknown index="355" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="52"/>
-      <Unknown index="53"/>
       <Unknown index="54"/>
       <Unknown index="55"/>
       <Unknown index="56"/>
@@ -1441,8 +1457,8 @@
       <Unknown index="67"/>
       <Unknown index="68"/>
       <Unknown index="69"/>
-      <Unknown index="125"/>
-      <Unknown index="126"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
       <Unknown index="127"/>
       <Unknown index="128"/>
       <Unknown index="129"/>
@@ -1667,6 +1683,11 @@
       <Unknown index="348"/>
       <Unknown index="349"/>
       <Unknown index="350"/>
+      <Unknown index="351"/>
+      <Unknown index="352"/>
+      <Unknown index="353"/>
+      <Unknown index="354"/>
+      <Unknown index="355"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

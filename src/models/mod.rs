@@ -6,7 +6,7 @@
 //! cannot set Enumerations).
 
 use crate::fmi::registry::Entry;
-use crate::fmi::variant::Start::Item;
+use crate::fmi::variant::Start::{Item, Real};
 use crate::fmi::variant::Variant;
 
 pub mod device_table;
@@ -32,17 +32,31 @@ model description, so through it an Enumeration parameter always keeps the FMU's
 this FMU gives the configuration that <code>RotorBlade.fmu</code> gives with these values set by the
 importer; every other variable, and the behaviour, are RotorBlade's. Importers that can set
 Enumerations (fmpy, OMSimulator, ...) may still change them here.</p>
-<p>Set the rotor speed <code>rotor.omega_input</code> (0 by default) and, for the blade to hold a
-collective, the servos' support spring <code>device.support_stiffness</code> (0 by default: the
-seed's floating swashplate); both are Reals, which libcosim sets.</p>
+<p>The swashplate stands on the servos: <code>device.support_stiffness</code> = 1e6 N/m and
+<code>device.support_damping</code> = 20 N s/m by default here (RotorBlade's own defaults are 0, the
+seed's floating swashplate, which holds no collective). 1e6 N/m is the order of a servo actuator's
+stiffness at the seed blade's scale: full-scale hydraulic main-rotor servos are of order 1e7 to
+1e8 N/m, for pitch-link loads some hundred times the seed blade's; with the 1 kg controlled mass
+and k1 it puts the swashplate's mode at about 1060 rad/s (5/rev at 206 rad/s) with 1% damping, and
+a pitch-link load P deflects it by P / k_s (1 um per N). 0 (floating) stays available as a value.
+Set the rotor speed <code>rotor.omega_input</code> (0 by default); both are Reals, which libcosim
+sets.</p>
 "#,
     starts: &[
         ("hub.type", Item("articulated")),
         ("device.pitch_link", Item("device")),
         ("rotor.speed_mode", Item("input")),
         ("initial.state", Item("steady")),
+        ("device.support_stiffness", Real(SERVO_SUPPORT_STIFFNESS)),
+        ("device.support_damping", Real(SERVO_SUPPORT_DAMPING)),
     ],
 };
+
+/// The servos' stiffness under the swashplate of [`ROTOR_BLADE_ARTICULATED_DEVICE`], N/m (see
+/// its documentation for where the value comes from).
+pub const SERVO_SUPPORT_STIFFNESS: f64 = 1e6;
+/// The servos' damping beside [`SERVO_SUPPORT_STIFFNESS`], N s/m (about 1% of critical).
+pub const SERVO_SUPPORT_DAMPING: f64 = 20.0;
 
 /// RotorBlade preset for coupling the device to another vendor's swashplate in OSP libcosim.
 pub const ROTOR_BLADE_EXTERNAL_SWASHPLATE: Variant = Variant {
