@@ -60,8 +60,8 @@ pub struct RotorBlade {
     refs: Refs,
     speed_mode: RotorSpeedMode,
     spin_up: SpinUp,
-    /// Accepted and rejected internal steps and Newton iterations since the initialization (or
-    /// the last restored state): not part of the FMU state, they count this instance's work.
+    /// Accepted and rejected internal steps and Newton iterations since the initialization: kept
+    /// by fmi2GetFMUstate's copy, not serialized (a deserialized state starts them at 0).
     counters: [f64; 3],
 }
 
