@@ -64,3 +64,7 @@ pub(super) fn next_step(h: f64, err: f64) -> f64 {
     };
     h * factor
 }
+
+#[cfg(test)]
+#[path = "step_control_tests.rs"]
+mod tests;
