@@ -42,6 +42,9 @@ PRESETS = {
     "rotor.speed_mode": "input",
     "initial.state": "steady",
 }
+# Reals the variant presets too: the servos' support under the swashplate (src/models/mod.rs), so that its
+# default blade holds its collective (issue 12 item 3).
+REAL_PRESETS = {"device.support_stiffness": 1e6, "device.support_damping": 20.0}
 # Reals and a Boolean: libcosim sets these.
 CASE = {
     "rotor.omega_input": 206.0,
@@ -113,7 +116,9 @@ def test_the_variant_is_rotor_blade_with_other_enumeration_starts(variant_model,
         same = (v.valueReference, v.type, v.causality, v.variability, v.initial, v.min, v.max, v.unit, v.description)
         assert same == (b.valueReference, b.type, b.causality, b.variability, b.initial, b.min, b.max, b.unit,
                         b.description), v.name
-        if v.name not in PRESETS:
+        if v.name in REAL_PRESETS:
+            assert float(v.start) == REAL_PRESETS[v.name] != float(b.start), v.name
+        elif v.name not in PRESETS:
             assert v.start == b.start, v.name
 
 
