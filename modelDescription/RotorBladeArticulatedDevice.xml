@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RotorBladeArticulatedDevice" guid="{65bd203a-675e-3c9f-036d-4e5aeff7309e}" description="RotorBlade preset to the articulated hub with the impedance control device in place of the pitch link, rotor speed from the inputs and a steady start (for importers such as OSP libcosim that cannot set Enumerations)" generationTool="RotorBlade fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RotorBladeArticulatedDevice" guid="{60dbf921-0efa-f198-cc2c-4ca06e930415}" description="RotorBlade preset to the articulated hub with the impedance control device in place of the pitch link, rotor speed from the inputs and a steady start (for importers such as OSP libcosim that cannot set Enumerations)" generationTool="RotorBlade fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RotorBladeArticulatedDevice" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -667,13 +667,13 @@
     <ScalarVariable name="aero.inflow_ratio" valueReference="174" description="Uniform inflow ratio lambda" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="solver.steps" valueReference="175" description="Internal steps of the blade's integrator accepted since the initialization (or the last fmi2SetFMUstate)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="solver.steps" valueReference="175" description="Internal steps of the blade's integrator accepted since the initialization (part of the FMU state)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="solver.rejected_steps" valueReference="176" description="Internal steps rejected by the step-size control (error estimate above solver.tolerance, or Newton failing) since the initialization (or the last fmi2SetFMUstate)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="solver.rejected_steps" valueReference="176" description="Internal steps rejected by the step-size control (error estimate above solver.tolerance, or Newton failing) since the initialization (part of the FMU state)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="solver.newton_iterations" valueReference="177" description="Newton iterations of the blade's integrator since the initialization (or the last fmi2SetFMUstate)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="solver.newton_iterations" valueReference="177" description="Newton iterations of the blade's integrator since the initialization (part of the FMU state)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
     <ScalarVariable name="device.engaged" valueReference="178" description="Whether the device's friction contact is engaged (device.pitch_link = device)" causality="output" variability="discrete" initial="calculated">

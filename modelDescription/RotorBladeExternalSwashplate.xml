@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RotorBladeExternalSwashplate" guid="{7641eeba-49a6-4819-8b03-aa24b2385653}" description="RotorBlade preset to the articulated hub with the impedance control device in place of the pitch link and its swashplate external (swashplate.position_input, swashplate.velocity_input in, pitch_link.force out), rotor speed from the inputs and a steady start (for importers such as OSP libcosim that cannot set Enumerations)" generationTool="RotorBlade fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RotorBladeExternalSwashplate" guid="{e1f9794c-0b27-a850-fa2f-8dca5b90d44f}" description="RotorBlade preset to the articulated hub with the impedance control device in place of the pitch link and its swashplate external (swashplate.position_input, swashplate.velocity_input in, pitch_link.force out), rotor speed from the inputs and a steady start (for importers such as OSP libcosim that cannot set Enumerations)" generationTool="RotorBlade fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RotorBladeExternalSwashplate" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -667,13 +667,13 @@
     <ScalarVariable name="aero.inflow_ratio" valueReference="174" description="Uniform inflow ratio lambda" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="solver.steps" valueReference="175" description="Internal steps of the blade's integrator accepted since the initialization (or the last fmi2SetFMUstate)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="solver.steps" valueReference="175" description="Internal steps of the blade's integrator accepted since the initialization (part of the FMU state)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="solver.rejected_steps" valueReference="176" description="Internal steps rejected by the step-size control (error estimate above solver.tolerance, or Newton failing) since the initialization (or the last fmi2SetFMUstate)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="solver.rejected_steps" valueReference="176" description="Internal steps rejected by the step-size control (error estimate above solver.tolerance, or Newton failing) since the initialization (part of the FMU state)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="solver.newton_iterations" valueReference="177" description="Newton iterations of the blade's integrator since the initialization (or the last fmi2SetFMUstate)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="solver.newton_iterations" valueReference="177" description="Newton iterations of the blade's integrator since the initialization (part of the FMU state)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
     <ScalarVariable name="device.engaged" valueReference="178" description="Whether the device's friction contact is engaged (device.pitch_link = device)" causality="output" variability="discrete" initial="calculated">

@@ -200,6 +200,16 @@ mod tests {
             );
             preset.push(vr as u32);
         }
+        // The servos' support under the swashplate (issue 12 item 3).
+        for (name, value) in [
+            ("device.support_stiffness", SERVO_SUPPORT_STIFFNESS),
+            ("device.support_damping", SERVO_SUPPORT_DAMPING),
+        ] {
+            let vr = vars.iter().position(|v| v.name == name).unwrap();
+            assert_eq!(values.get(vr as u32), Value::Real(value), "{name}");
+            assert_eq!(base.description.variables[vr].start, Some(Value::Real(0.0)));
+            preset.push(vr as u32);
+        }
         // Every other start value is the base model's.
         for (vr, (v, b)) in vars.iter().zip(&base.description.variables).enumerate() {
             if !preset.contains(&(vr as u32)) {

@@ -60,8 +60,8 @@ pub struct RotorBlade {
     refs: Refs,
     speed_mode: RotorSpeedMode,
     spin_up: SpinUp,
-    /// Accepted and rejected internal steps and Newton iterations since the initialization: kept
-    /// by fmi2GetFMUstate's copy, not serialized (a deserialized state starts them at 0).
+    /// Accepted and rejected internal steps and Newton iterations since the initialization (part
+    /// of the FMU state).
     counters: [f64; 3],
 }
 
@@ -190,7 +190,7 @@ impl Model for RotorBlade {
     }
 
     fn save(&self, w: &mut StateWriter) {
-        SavedState::of(self.blade.inputs(), self.blade.state()).save(w);
+        SavedState::of(self.blade.inputs(), self.blade.state(), self.counters).save(w);
     }
 
     fn load(values: &Values, r: &mut StateReader) -> Result<Self, String> {
@@ -200,6 +200,7 @@ impl Model for RotorBlade {
         let state = saved.blade_state(model.blade.dof_count())?;
         model.blade.set_state(state).map_err(|e| e.to_string())?;
         model.blade.set_inputs(inputs).map_err(|e| e.to_string())?;
+        model.counters = saved.solver_counters;
         Ok(model)
     }
 }

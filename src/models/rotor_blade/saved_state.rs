@@ -38,6 +38,8 @@ pub(super) struct SavedState {
     blade_state_len: u32,
     /// The blade's state, flat ([`BladeState::to_vec`]).
     blade_state: Vec<f64>,
+    /// The solver's counters: accepted and rejected internal steps, Newton iterations.
+    pub(super) solver_counters: [f64; 3],
 }
 
 impl SavedState {
@@ -55,11 +57,12 @@ impl SavedState {
         c.f64_array(&mut self.swashplate)?;
         c.f64_array(&mut self.controls)?;
         c.u32_field(&mut self.blade_state_len)?;
-        c.f64_vec(&mut self.blade_state, self.blade_state_len as usize)
+        c.f64_vec(&mut self.blade_state, self.blade_state_len as usize)?;
+        c.f64_array(&mut self.solver_counters)
     }
 
     /// The fields of the blade's inputs and state.
-    pub(super) fn of(inputs: &BladeInputs, state: &BladeState) -> Self {
+    pub(super) fn of(inputs: &BladeInputs, state: &BladeState, solver_counters: [f64; 3]) -> Self {
         let (rotor_speed_mode, rotor_speed) = match inputs.rotor {
             RotorSpeed::Schedule(s) => (SCHEDULE, [s.acceleration, s.duration]),
             RotorSpeed::Input { omega, omega_dot } => (INPUT, [omega, omega_dot]),
@@ -80,6 +83,7 @@ impl SavedState {
             controls: [c.collective, c.cyclic_cos, c.cyclic_sin],
             blade_state_len: blade_state.len() as u32,
             blade_state,
+            solver_counters,
         }
     }
 

@@ -33,8 +33,15 @@ fn inputs(rotor: RotorSpeed) -> BladeInputs {
 }
 
 /// The layout written out field by field: rotor speed (tag, two values), the former root-pitch
-/// input (three zeros), tip loads, station loads, swashplate, controls, the blade's state.
-fn expected(tag: u32, speed: [f64; 2], i: &BladeInputs, state: &[f64]) -> Vec<u8> {
+/// input (three zeros), tip loads, station loads, swashplate, controls, the blade's state, the
+/// solver's counters.
+fn expected(
+    tag: u32,
+    speed: [f64; 2],
+    i: &BladeInputs,
+    state: &[f64],
+    counters: [f64; 3],
+) -> Vec<u8> {
     let mut e = Vec::new();
     let u32 = |e: &mut Vec<u8>, v: u32| e.extend_from_slice(&v.to_le_bytes());
     let f64s = |e: &mut Vec<u8>, v: &[f64], prefix: bool| {
@@ -57,6 +64,7 @@ fn expected(tag: u32, speed: [f64; 2], i: &BladeInputs, state: &[f64]) -> Vec<u8
     f64s(&mut e, &[c.collective, c.cyclic_cos, c.cyclic_sin], true);
     u32(&mut e, state.len() as u32);
     f64s(&mut e, state, true);
+    f64s(&mut e, &counters, true);
     e
 }
 
@@ -89,11 +97,13 @@ fn the_state_layout_is_pinned_and_round_trips() {
         let (values, mut model) = model();
         let i = inputs(rotor);
         model.blade.set_inputs(i).unwrap();
+        let counters = [12.0, 3.0, 45.0];
+        model.counters = counters;
         let bytes = saved(&model);
         let state = model.blade.state().to_vec();
         assert_eq!(
             bytes,
-            expected(tag, speed, &i, &state),
+            expected(tag, speed, &i, &state, counters),
             "rotor speed tag {tag}"
         );
         let mut r = StateReader::new(&bytes);

@@ -93,9 +93,9 @@ pub(super) fn outputs(b: &mut Builder, r: &mut Refs) {
         r.scalar_outputs.push((vr, f));
     }
     r.solver_counters = [
-        b.add(Variable::real("solver.steps", Output, "", "Internal steps of the blade's integrator accepted since the initialization (fmi2SetFMUstate brings back the saved state's counts; a deserialized state starts them at 0)")),
-        b.add(Variable::real("solver.rejected_steps", Output, "", "Internal steps rejected by the step-size control (error estimate above solver.tolerance, or Newton failing) since the initialization (fmi2SetFMUstate brings back the saved state's counts; a deserialized state starts them at 0)")),
-        b.add(Variable::real("solver.newton_iterations", Output, "", "Newton iterations of the blade's integrator since the initialization (fmi2SetFMUstate brings back the saved state's counts; a deserialized state starts them at 0)")),
+        b.add(Variable::real("solver.steps", Output, "", "Internal steps of the blade's integrator accepted since the initialization (part of the FMU state)")),
+        b.add(Variable::real("solver.rejected_steps", Output, "", "Internal steps rejected by the step-size control (error estimate above solver.tolerance, or Newton failing) since the initialization (part of the FMU state)")),
+        b.add(Variable::real("solver.newton_iterations", Output, "", "Newton iterations of the blade's integrator since the initialization (part of the FMU state)")),
     ];
     r.device_engaged = b.add(Variable::boolean("device.engaged", Output, "Whether the device's friction contact is engaged (device.pitch_link = device)"));
     let per_station: [(&str, &'static str, &str, StationOutput); 16] = [
