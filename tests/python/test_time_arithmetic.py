@@ -41,7 +41,7 @@ def _scale(path, reference: np.ndarray) -> np.ndarray:
     units = [v.unit or (v.declaredType.unit if v.declaredType else "") for v in _outputs(read_model_description(str(path)))]
     own = np.max(np.abs(reference), axis=0)
     family = {u: max(o for o, w in zip(own, units) if w == u) for u in set(units)}
-    return np.maximum(own, np.array([1e-6 * family[u] for u in units]) + 1e-300)
+    return np.maximum(own, np.array([max(1e-6 * family[u], ABSOLUTE_FLOOR) for u in units]))
 
 
 def _item(md, name: str, item: str) -> int:
@@ -81,6 +81,9 @@ def _run(path, points: list[float]) -> np.ndarray:
 # 1e-6 of the largest output of the same unit (an output that stays at rounding level, such as the flap shear of a
 # blade in vacuum or the friction energy of a contact that never slips, has no scale of its own).
 TOLERANCE = 1e-6
+# A scale of at least 1e-6 in SI units: when every output of a unit stays at rounding level, as the velocities
+# (1e-12 m/s) of RotorBladeArticulatedDevice's blade held still on the servos' default support, none has a scale.
+ABSOLUTE_FLOOR = 1e-6
 
 
 @pytest.mark.parametrize("path", sorted(DIST.glob("*.fmu")), ids=lambda p: p.stem)
