@@ -567,11 +567,13 @@ fn a_variant_is_instantiated_by_its_guid_and_behaves_as_its_base_model_so_set() 
     let variant = Fmu::of("variant", "RotorBladeArticulatedDevice");
     let base = Fmu::of("variant-base", "RotorBlade");
     // 100 rad/s, 0.05 rad collective held by a support spring under the swashplate (without
-    // it, the default, the swashplate floats and the root pitch stays 0).
+    // it, RotorBlade's default, the swashplate floats and the root pitch stays 0).
     let reals = [
         (vr_of("rotor.omega_input"), 100.0),
         (vr_of("control.collective"), 0.05),
         (vr_of("device.support_stiffness"), 2.75e5),
+        // The variant's own default is the servos' 20 N s/m: the same in both.
+        (vr_of("device.support_damping"), 0.0),
     ];
     let set_reals = |f: &Fmu| {
         for (r, v) in reals {
