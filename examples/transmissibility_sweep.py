@@ -365,7 +365,7 @@ def build_cases(speeds: Sequence[float], harmonics: Sequence[int], modes: Sequen
 def linear_transfer(mode: str, p: dict, omega: float) -> tuple[complex, complex]:
     """(X_c / W_bl, F_s / W_bl) of the linear limits, for a harmonic pitch-horn motion at omega (rad/s).
 
-    unlocked (MODEL.md section 5 with F_f = 0): the swashplate alone on k1, c1:
+    unlocked (documentation/theory/device.md §7 with F_f = 0): the swashplate alone on k1, c1:
         X_c / W = (k1 + i omega c1) / (k1 - m_c omega^2 + i omega c1)
     locked (stuck, x_a = x_c): both masses on both springs and dampers:
         X_c / W = (K + i omega C) / (K - (m_a + m_c) omega^2 + i omega C),  K = k1 + k2,  C = c1 + c2

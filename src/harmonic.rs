@@ -1,5 +1,5 @@
 //! Least-squares harmonic fits, used to read a transmissibility off a simulated response
-//! (MODEL.md section 5: "the swashplate's response at the excitation harmonic").
+//! (`theory/device.md §7`: the swashplate's response at the excitation harmonic).
 //!
 //! Method: ordinary least squares of the samples on the basis `1, cos(k omega t), sin(k omega t)`,
 //! `k = 1..=harmonics`, solved through the normal equations (Cholesky). Fit a steady state only: drop

@@ -85,8 +85,9 @@ floats on <i>k<sub>1</sub></i>.</p>
 <code>switched</code> mode the state-switch law <i>C = x<sub>c</sub>'(x<sub>a</sub>' -
 x<sub>c</sub>')</i> engages the contact when <i>C &lt; 0</i> and releases it when <i>C &gt; 0</i>,
 with a minimum dwell time against chattering. Engagement, release, stick and slip are located
-inside each communication step. Sources of truth: MODEL.md section 5 and check 8 (the locked
-and unlocked limits match the analytical two-body and three-body transmissibility).</p>
+inside each communication step. Sources of truth: the project's theory manual
+(documentation/theory/device.md) and its check (checks.md §8: the locked and unlocked limits match
+the analytical two-body and three-body transmissibility).</p>
 <p>In <code>input</code> excitation mode the pitch-horn motion over a communication step is the
 first-order hold <i>w(t) = base.displacement + base.velocity (t - t<sub>k</sub>)</i>.</p>
 "#;

@@ -46,9 +46,10 @@ the pitch-flap and pitch-lag couplings of its geometry) or, with <code>device.pi
 device</code>, by the semi-active impedance control device (seed Eqs. 14-15) whose swashplate
 rests on the support spring <code>device.support_stiffness</code>.</p>
 <p>Defaults: the seed's blade (Appendix C, NACA 0012 aluminium shell, 1.1 m) and manoeuvre
-(20.6 rad/s<sup>2</sup> for 10 s, then 206 rad/s). Sources of truth: MODEL.md sections 2, 3, 6
-and the checks of section 8 (rotating cantilever frequencies of Wright et al. 1982 within 0.3%,
-lag and torsion relations, statics, energy conservation, convergence order).</p>
+(20.6 rad/s<sup>2</sup> for 10 s, then 206 rad/s). Sources of truth: the project's theory manual
+(documentation/theory/: kinematics, structure, aerodynamics, time integration) and its checks
+(checks.md §1-§9: rotating cantilever frequencies of Wright et al. 1982 within 0.3%, lag and torsion
+relations, statics, energy conservation, hover aerodynamics, convergence order).</p>
 "#;
 
 /// The RotorBlade FMU.
