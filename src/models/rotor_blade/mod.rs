@@ -47,9 +47,10 @@ the pitch-flap and pitch-lag couplings of its geometry) or, with <code>device.pi
 device</code>, by the semi-active impedance control device (seed Eqs. 14-15) whose swashplate
 rests on the support spring <code>device.support_stiffness</code>.</p>
 <p>Defaults: the seed's blade (Appendix C, NACA 0012 aluminium shell, 1.1 m) and manoeuvre
-(20.6 rad/s<sup>2</sup> for 10 s, then 206 rad/s). Sources of truth: MODEL.md sections 2, 3, 6
-and the checks of section 8 (rotating cantilever frequencies of Wright et al. 1982 within 0.3%,
-lag and torsion relations, statics, energy conservation, convergence order).</p>
+(20.6 rad/s<sup>2</sup> for 10 s, then 206 rad/s). Sources of truth: the project's theory manual
+(documentation/theory/: kinematics, structure, aerodynamics, time integration) and its checks
+(checks.md §1-§9: rotating cantilever frequencies of Wright et al. 1982 within 0.3%, lag and torsion
+relations, statics, energy conservation, hover aerodynamics, convergence order).</p>
 "#;
 
 /// The RotorBlade FMU.
@@ -61,6 +62,9 @@ pub struct RotorBlade {
     refs: Refs,
     speed_mode: RotorSpeedMode,
     spin_up: SpinUp,
+    /// Accepted and rejected internal steps and Newton iterations since the initialization (part
+    /// of the FMU state).
+    counters: [f64; 3],
 }
 
 impl RotorBlade {
@@ -91,6 +95,7 @@ impl RotorBlade {
             speed_mode: values.enumeration(refs.speed_mode),
             spin_up,
             refs,
+            counters: [0.0; 3],
         })
     }
 }
@@ -120,9 +125,9 @@ fn start_error(e: BladeError, start: InitialState, values: &Values, r: &Refs) ->
 /// (fmi2Discard); anything else leaves the instance unusable (fmi2Error).
 fn step_error(e: BladeError) -> StepError {
     match e {
-        BladeError::NewtonFailure { .. } | BladeError::Singular { .. } => {
-            StepError::Discard(e.to_string())
-        }
+        BladeError::NewtonFailure { .. }
+        | BladeError::Singular { .. }
+        | BladeError::StepTooSmall { .. } => StepError::Discard(e.to_string()),
         _ => StepError::Error(e.to_string()),
     }
 }
@@ -141,7 +146,7 @@ impl Model for RotorBlade {
             },
             log_categories: &[(
                 "logSolver",
-                "Newton iterations, step halvings and tangent refreshes of each communication step",
+                "Substeps, rejected substeps, Newton iterations, step halvings and tangent refreshes of each communication step",
             )],
         }
     }
@@ -175,6 +180,9 @@ impl Model for RotorBlade {
         }
         let o = self.blade.outputs();
         values.set_boolean(self.refs.device_engaged, o.device.engaged);
+        for (vr, count) in self.refs.solver_counters.iter().zip(self.counters) {
+            values.set_real(*vr, count);
+        }
         for (vr, f) in &self.refs.scalar_outputs {
             values.set_real(*vr, f(&o));
         }
@@ -194,12 +202,15 @@ impl Model for RotorBlade {
     ) -> Result<(), StepError> {
         let inputs = self.inputs(values);
         let report = self.blade.step(time, step, &inputs).map_err(step_error)?;
+        self.counters[0] += report.substeps as f64;
+        self.counters[1] += report.rejected as f64;
+        self.counters[2] += report.newton_iterations as f64;
         if log.enabled("logSolver") {
             log.debug(
                 "logSolver",
                 &format!(
-                    "t = {time} s + {step} s: {} substeps, {} Newton iterations, {} halvings, {} tangent refreshes",
-                    report.substeps, report.newton_iterations, report.halvings, report.tangent_refreshes
+                    "t = {time} s + {step} s: {} substeps, {} rejected, {} Newton iterations, {} halvings, {} tangent refreshes",
+                    report.substeps, report.rejected, report.newton_iterations, report.halvings, report.tangent_refreshes
                 ),
             );
         }
@@ -207,7 +218,7 @@ impl Model for RotorBlade {
     }
 
     fn save(&self, w: &mut StateWriter) {
-        SavedState::of(self.blade.inputs(), self.blade.state()).save(w);
+        SavedState::of(self.blade.inputs(), self.blade.state(), self.counters).save(w);
     }
 
     fn load(values: &Values, r: &mut StateReader) -> Result<Self, String> {
@@ -217,6 +228,7 @@ impl Model for RotorBlade {
         let state = saved.blade_state(model.blade.dof_count())?;
         model.blade.set_state(state).map_err(|e| e.to_string())?;
         model.blade.set_inputs(inputs).map_err(|e| e.to_string())?;
+        model.counters = saved.solver_counters;
         Ok(model)
     }
 }
