@@ -46,9 +46,17 @@ impl Harmonic {
 }
 
 impl BaseMotion for Harmonic {
+    /// The phase is reduced to one period in cycles before it meets `2 pi`: the product
+    /// `frequency t` split exactly into its rounded value and its error (`mul_add`), the whole
+    /// cycles dropped. So the phase keeps full precision at any absolute time (as one product
+    /// `omega t` it is off by 3e-8 rad at 1e6 s, and over a 10 us internal step the base's
+    /// interpolated jerk would be noise).
     fn at(&self, t: f64) -> (f64, f64) {
+        let cycles = self.frequency * t;
+        let rounding = self.frequency.mul_add(t, -cycles);
+        let phase = std::f64::consts::TAU * ((cycles - cycles.trunc()) + rounding);
+        let (s, c) = phase.sin_cos();
         let omega = self.omega();
-        let (s, c) = (omega * t).sin_cos();
         (self.amplitude * s, self.amplitude * omega * c)
     }
 }

@@ -3,6 +3,7 @@
 use super::refs::{Builder, Refs, ScalarOutput, StationOutput};
 use crate::blade::STATION_COUNT;
 use crate::blade::aero::MAX_CONTROL_ANGLE;
+use crate::blade::stations::station_fraction;
 use crate::fmi::variables::Kind::{Input, Output};
 use crate::fmi::variables::Variable;
 
@@ -23,7 +24,7 @@ pub(super) fn inputs(b: &mut Builder, r: &mut Refs) {
     r.cyclic_sin = b.add(control("control.cyclic_sin", "Cyclic pitch theta1s (multiplies sin psi)"));
     for k in 0..STATION_COUNT {
         let n = k + 1;
-        let x = k as f64 / 10.0;
+        let x = station_fraction(k);
         r.station_load[k] = [
             b.add(Variable::real(format!("station[{n}].load_flap"), Input, "N/m", &format!("External flap load per unit length at x/R = {x:.1} (interpolated linearly between stations)")).start(0.0)),
             b.add(Variable::real(format!("station[{n}].load_lag"), Input, "N/m", &format!("External lag load per unit length at x/R = {x:.1}")).start(0.0)),
@@ -117,7 +118,7 @@ pub(super) fn outputs(b: &mut Builder, r: &mut Refs) {
         ("aero_moment", "N.m/m", "Aerodynamic pitching moment per unit length about the elastic axis (nose up)", |o, k| o.aero.stations[k].moment),
     ];
     for k in 0..STATION_COUNT {
-        let x = k as f64 / 10.0;
+        let x = station_fraction(k);
         for (field, unit, desc, f) in per_station {
             let vr = b.add(Variable::real(format!("station[{}].{field}", k + 1), Output, unit, &format!("{desc} at x/R = {x:.1}")));
             r.station_outputs[k].push((vr, f));
