@@ -1,5 +1,5 @@
-"""Time and work without limits for the ImpedanceDevice FMUs (issue 12 item 6): a simulated day at 1 s
-communication steps, a start at 1e6 s that gives the run from 0 s, and a communication step beyond the work bound
+"""Time and work without limits (issue 12 item 6): for the ImpedanceDevice FMUs a simulated day at 1 s
+communication steps, a start at 1e6 s that gives the run from 0 s (for the blades too), and a communication step beyond the work bound
 of one fmi2DoStep answered by fmi2Discard, after which a master restores the state it saved and goes on with a
 shorter step (item 7).
 
@@ -137,3 +137,46 @@ def test_a_step_beyond_the_work_bound_is_discarded_and_the_master_can_go_back():
         d.fmu.freeFMUstate(saved)
     finally:
         d.close()
+
+
+@pytest.mark.parametrize("name", ["RotorBlade", "RotorBladeArticulatedDevice", "RotorBladeExternalSwashplate"])
+def test_a_blade_started_at_a_million_seconds_gives_the_run_from_zero(name):
+    """The blades at their operating speed as an input (the built-in spin-up schedule is a function of absolute
+    time, its start at t = 0), in hover from the steady state with 0.1 rad collective, 0.3 s of 1 ms steps from
+    0 s and from 1e6 s: the same number of internal steps and Newton iterations (the clock's rounding there,
+    1.2e-10 s, is no reason to split a step or rebuild the iteration matrix; before, every step was split in
+    two), and every output within 1e-6 of its scale (test_time_arithmetic's scale; measured 4e-8, the azimuth's
+    rounding at 1e6 s turning the hub loads into the fixed frame)."""
+    from test_time_arithmetic import _item, _outputs, _scale
+
+    path = DIST / f"{name}.fmu"
+    md = read_model_description(str(path))
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    outputs = _outputs(md)
+    runs = []
+    for t0 in (0.0, 1e6):
+        s = FMU2Slave(guid=md.guid, unzipDirectory=extract(str(path)),
+                      modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
+        rows = []
+        try:
+            s.instantiate()
+            s.setupExperiment(startTime=t0)
+            for variable, item in (("rotor.speed_mode", "input"), ("initial.state", "steady")):
+                s.setInteger([vr[variable]], [_item(md, variable, item)])
+            s.setBoolean([vr["aero.enabled"]], [True])
+            s.setReal([vr["rotor.omega_input"], vr["control.collective"]], [206.0, 0.1])
+            s.enterInitializationMode()
+            s.exitInitializationMode()
+            for k in range(300):
+                a, b = t0 + k * 1e-3, t0 + (k + 1) * 1e-3
+                s.doStep(a, b - a)
+                rows.append(s.getReal([v.valueReference for v in outputs]))
+            s.terminate()
+        finally:
+            s.freeInstance()
+        runs.append(np.array(rows))
+    counters = [i for i, v in enumerate(outputs) if v.name in ("solver.steps", "solver.newton_iterations")]
+    assert len(counters) == 2
+    assert np.array_equal(runs[0][:, counters], runs[1][:, counters])
+    worst = np.max(np.abs(runs[1] - runs[0]) / _scale(path, runs[0]))
+    assert worst < 1e-6, f"{name}: {worst:.3e} of scale"

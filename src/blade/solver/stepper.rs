@@ -30,6 +30,15 @@ const BREAKPOINT_SNAP: f64 = 1e-6;
 /// A step within this fraction of the distance to the next grid point ends at it (the grid's
 /// spacing and the distance differ by the rounding of the communication points).
 const STEP_SNAP: f64 = 1e-9;
+/// Relative rounding of the clock (64 ulps): at a large absolute time the communication points'
+/// rounding exceeds `STEP_SNAP` of a step, and counts as zero all the same.
+const CLOCK_ROUNDING: f64 = 64.0 * f64::EPSILON;
+
+/// The fraction of `length` (s) below which two times near `t` (s) are one: `STEP_SNAP`, or the
+/// clock's rounding at `t` where that is larger.
+fn snap_fraction(t: f64, length: f64) -> f64 {
+    STEP_SNAP.max(CLOCK_ROUNDING * t.abs() / length)
+}
 
 /// What one [`BladeModel::step`](crate::blade::BladeModel::step) did.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -74,7 +83,8 @@ impl Integrator {
             return Err(invalid("communication step", h, "finite and > 0"));
         }
         self.apply_inputs(st, state, last, inputs)?;
-        let n_sub = ((h / self.solver.step) - 1e-9).ceil().max(1.0) as usize;
+        let slack = snap_fraction(t0 + h, self.solver.step);
+        let n_sub = ((h / self.solver.step) - slack).ceil().max(1.0) as usize;
         let dt = h / n_sub as f64;
         self.backup.clone_from(state);
         if let Err(e) = self.impose_swashplate(st, state, inputs) {
@@ -140,7 +150,7 @@ impl Integrator {
             let ta = state.time;
             let remaining = grid - ta;
             // The rest of the grid interval in equal steps of at most `h_next`.
-            let t1 = if remaining <= *h_next * (1.0 + STEP_SNAP) {
+            let t1 = if remaining <= *h_next * (1.0 + snap_fraction(grid, *h_next)) {
                 grid
             } else {
                 ta + remaining / (remaining / *h_next).ceil()
@@ -412,8 +422,10 @@ impl Integrator {
             None => true,
             Some(a) => {
                 // Relative: step lengths that differ by rounding (t = k h, integer
-                // nanoseconds) reuse the matrix; a function of the state and the step only.
-                (a.dt - dt).abs() > DT_REUSE_TOLERANCE * dt
+                // nanoseconds, a large absolute time) reuse the matrix; a function of the state
+                // and the step only.
+                (a.dt - dt).abs()
+                    > DT_REUSE_TOLERANCE.max(CLOCK_ROUNDING * state.time.abs() / dt) * dt
                     || state.newton_theta > REBUILD_CONTRACTION
                     || self.speed_drift(st, &a.drive, &drive, dt) > self.solver.tangent_refresh
             }
