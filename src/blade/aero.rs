@@ -441,19 +441,9 @@ mod tests {
 #[allow(clippy::field_reassign_with_default)] // configs read best as default + changes
 mod model_tests {
     use super::*;
-    use crate::blade::kinematics::RotorSpeed;
     use crate::blade::linearize::ModeKind;
+    use crate::blade::testing::held;
     use crate::blade::{BladeConfig, BladeInputs, BladeModel, BladeState, Structure};
-
-    fn held(omega: f64) -> BladeInputs {
-        BladeInputs {
-            rotor: RotorSpeed::Input {
-                omega,
-                omega_dot: 0.0,
-            },
-            ..BladeInputs::default()
-        }
-    }
 
     fn on() -> AeroConfig {
         AeroConfig {

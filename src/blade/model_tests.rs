@@ -3,7 +3,6 @@
 
 #![allow(clippy::field_reassign_with_default)] // configs read best as default + changes
 
-use crate::blade::kinematics::RotorSpeed;
 use crate::blade::{
     BladeConfig, BladeError, BladeInputs, BladeModel, BladeState, DEFAULT_ELEMENTS, STATION_COUNT,
     Structure,
@@ -12,17 +11,7 @@ use crate::blade::{
 mod tests {
     use super::*;
     use crate::blade::aero::{AeroConfig, PitchControls};
-    use crate::blade::testing::uniform_config;
-
-    fn held(omega: f64) -> BladeInputs {
-        BladeInputs {
-            rotor: RotorSpeed::Input {
-                omega,
-                omega_dot: 0.0,
-            },
-            ..BladeInputs::default()
-        }
-    }
+    use crate::blade::testing::{held, uniform_config};
 
     /// The dual-number Jacobians equal central differences of the residual (all terms on:
     /// rotation with angular acceleration, offsets, pretwist, pitch motion, gravity, damping).

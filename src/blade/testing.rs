@@ -1,8 +1,9 @@
 //! Shared test fixtures: the uniform "classic table" blade in units where m = R = EI_flap = 1.
 
 use super::element::Drive;
+use super::kinematics::RotorSpeed;
 use super::section::SectionProperties;
-use super::{BladeConfig, Structure};
+use super::{BladeConfig, BladeInputs, Structure};
 
 /// A uniform Euler-Bernoulli blade, R = m = EI_flap = 1: rotary inertia and the couplings off,
 /// extension nearly rigid (EA = 1e7) so that the classic inextensible results apply.
@@ -80,5 +81,16 @@ pub fn assert_jacobians_match_finite_differences(
                 );
             }
         }
+    }
+}
+
+/// Inputs holding the rotor speed at `omega` (rad/s), everything else at rest.
+pub fn held(omega: f64) -> BladeInputs {
+    BladeInputs {
+        rotor: RotorSpeed::Input {
+            omega,
+            omega_dot: 0.0,
+        },
+        ..BladeInputs::default()
     }
 }

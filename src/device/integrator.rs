@@ -14,6 +14,7 @@ use super::linear_system::LinearSystem;
 use super::parameters::{DeviceParameters, ParameterError};
 use super::report::{ContactEvent, DeviceError, StepReport, Transition};
 use super::state::DeviceState;
+use crate::numerics::CLOCK_ROUNDING;
 use crate::numerics::hermite::taylor_at_start;
 
 /// The most work one [`Device::step`] does, in internal steps weighted by their probe points
@@ -25,9 +26,6 @@ pub const MAX_WORK: f64 = 5e7;
 /// device takes shorter internal steps, so that the probe points and Taylor chunks of a step,
 /// and the memory they take, stay bounded (64 and 16).
 const MAX_CELL_REACH: f64 = 64.0;
-
-/// Relative rounding of the clock below which two times are one (64 ulps).
-const CLOCK_ROUNDING: f64 = 64.0 * f64::EPSILON;
 
 /// The impedance control device's exact piecewise-linear integrator: the parameters, the
 /// augmented linear system, the cached flows of the full internal step and the origin of the

@@ -3,18 +3,8 @@
 //! runs at `solver.step` with no rejection at the default tolerance.
 
 use crate::blade::assembly::DOF_PER_NODE;
-use crate::blade::kinematics::RotorSpeed;
+use crate::blade::testing::held;
 use crate::blade::{BladeConfig, BladeInputs, BladeModel, STATION_COUNT};
-
-fn held(omega: f64) -> BladeInputs {
-    BladeInputs {
-        rotor: RotorSpeed::Input {
-            omega,
-            omega_dot: 0.0,
-        },
-        ..BladeInputs::default()
-    }
-}
 
 /// The seed blade preloaded at 100 rad/s and released (a free vibration in flap, lag and
 /// pitch), run 0.05 s in 1 ms communication steps at `tolerance`; the final nodal lag, flap and

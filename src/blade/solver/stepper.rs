@@ -21,6 +21,7 @@ use crate::blade::config::invalid;
 use crate::blade::element::Drive;
 use crate::blade::kinematics::RotorSpeed;
 use crate::blade::{BladeError, BladeInputs, BladeState, DeviceRecord};
+use crate::numerics::CLOCK_ROUNDING;
 
 /// How many times a failing substep may be halved before the failure is reported.
 const MAX_SPLITS: usize = 5;
@@ -30,9 +31,6 @@ const BREAKPOINT_SNAP: f64 = 1e-6;
 /// A step within this fraction of the distance to the next grid point ends at it (the grid's
 /// spacing and the distance differ by the rounding of the communication points).
 const STEP_SNAP: f64 = 1e-9;
-/// Relative rounding of the clock (64 ulps): at a large absolute time the communication points'
-/// rounding exceeds `STEP_SNAP` of a step, and counts as zero all the same.
-const CLOCK_ROUNDING: f64 = 64.0 * f64::EPSILON;
 
 /// The fraction of `length` (s) below which two times near `t` (s) are one: `STEP_SNAP`, or the
 /// clock's rounding at `t` where that is larger.
